@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(seampath VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(SEAMPATH_BUILD_TESTS "Build unit, contract and e2e tests" ON)
+option(SEAMPATH_BUILD_BENCH "Build benchmarks" ON)
+
+include(cmake/SeampathDependencies.cmake)
+include(cmake/SeampathHelpers.cmake)
+
+# Warnings for our own targets only (third-party headers are included as SYSTEM).
+add_library(seampath_warnings INTERFACE)
+target_compile_options(seampath_warnings INTERFACE -Wall -Wextra)
+
+add_subdirectory(proto-json)
+add_subdirectory(common)
+add_subdirectory(services)
+
+if(SEAMPATH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,6 @@
+# Shared code (DESIGN.md §6): one library per component.
+add_subdirectory(geometry)   # seampath_geometry: Eigen types and their JSON codec
+add_subdirectory(json)       # seampath_json: JSON Schema validation (valijson), problem details
+add_subdirectory(http)       # seampath_http: Beast server, router, client, metrics
+add_subdirectory(artifacts)  # seampath_artifacts: sha256, blob store, artifact client, LRU cache
+add_subdirectory(service)    # seampath_service: options, shared endpoints, service main loop

@@ -1,0 +1,5 @@
+add_subdirectory(orchestrator)
+add_subdirectory(cad)
+add_subdirectory(scan)
+add_subdirectory(registration)
+add_subdirectory(export)

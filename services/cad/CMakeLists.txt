@@ -1,0 +1,2 @@
+add_executable(seampath-cad main.cpp)
+target_link_libraries(seampath-cad PRIVATE seampath_service seampath_warnings)

@@ -1,0 +1,2 @@
+add_executable(seampath-export main.cpp)
+target_link_libraries(seampath-export PRIVATE seampath_service seampath_warnings)

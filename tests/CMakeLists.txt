@@ -1,0 +1,6 @@
+add_subdirectory(unit)
+add_subdirectory(contract)
+add_subdirectory(e2e)
+if(SEAMPATH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,5 @@
+add_subdirectory(geometry)
+add_subdirectory(json)
+add_subdirectory(http)
+add_subdirectory(artifacts)
+add_subdirectory(orchestrator)

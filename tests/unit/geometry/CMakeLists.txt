@@ -1,0 +1,5 @@
+seampath_test(geometry_test LABEL unit
+  SOURCES
+    types_test.cpp
+    json_codec_test.cpp
+  DEPS seampath_geometry)

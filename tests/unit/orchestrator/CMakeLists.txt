@@ -1,0 +1,7 @@
+seampath_test(test_orchestrator_core LABEL unit
+  SOURCES
+    test_artifact_store.cpp
+    test_sqlite.cpp
+  DEPS seampath_orchestrator_core Threads::Threads)
+# temp_dir.hpp is shared with the artifacts tests rather than copied.
+target_include_directories(test_orchestrator_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../artifacts)
