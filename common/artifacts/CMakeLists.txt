@@ -1,4 +1,5 @@
-# seampath_artifacts: artifact ids, SHA-256, the content-addressed blob store, the LRU cache.
+# seampath_artifacts: artifact ids, SHA-256, the content-addressed blob store, the LRU cache, the artifact
+# client (HTTP or directory) and the one mapping of artifact errors to HTTP status.
 seampath_library(seampath_artifacts
   SOURCES
     src/artifact_id.cpp
@@ -7,5 +8,8 @@ seampath_library(seampath_artifacts
     src/error.cpp
     src/posix_io.cpp
     src/sha256.cpp
-  PUBLIC_DEPS tl::expected
-  PRIVATE_DEPS OpenSSL::Crypto)
+    src/error_status.cpp
+    src/http_artifact_client.cpp
+    src/dir_artifact_client.cpp
+  PUBLIC_DEPS tl::expected seampath_http
+  PRIVATE_DEPS OpenSSL::Crypto nlohmann_json::nlohmann_json)

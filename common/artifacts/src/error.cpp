@@ -10,6 +10,8 @@ std::string_view to_string(ErrorCode code) noexcept {
     case ErrorCode::out_of_range: return "out_of_range";
     case ErrorCode::io_error: return "io_error";
     case ErrorCode::conflict: return "conflict";
+    case ErrorCode::unavailable: return "unavailable";
+    case ErrorCode::invalid_content: return "invalid_content";
   }
   return "unknown";
 }

@@ -1,6 +1,7 @@
 #include "seampath/http/server.hpp"
 
 #include <atomic>
+#include <limits>
 #include <mutex>
 #include <random>
 #include <set>
@@ -117,7 +118,16 @@ awaitable<void> Server::Impl::accept_loop() {
       std::lock_guard lock(connections_mutex);
       connections.insert(conn);
     }
-    asio::co_spawn(conn->stream.get_executor(), session(conn), asio::detached);
+    asio::co_spawn(conn->stream.get_executor(), session(conn), [this, conn](std::exception_ptr e) {
+      if (!e) return;
+      try {
+        std::rethrow_exception(e);
+      } catch (const std::exception& ex) {
+        spdlog::warn("connection dropped: {}", ex.what());
+      }
+      std::lock_guard lock(connections_mutex);
+      connections.erase(conn);
+    });
   }
 }
 
@@ -166,6 +176,10 @@ awaitable<Response> Server::Impl::serve(Connection& conn, beast::flat_buffer& bu
   beast::error_code ec;
   if (route.options.sink) {
     req.sink = route.options.sink(req);
+    if (!req.sink) {  // the factory refused the request up front; its handler says why
+      close = body_expected;
+      co_return Router::invoke(route, req);
+    }
     bhttp::request_parser<detail::sink_body> body_parser{std::move(header)};
     body_parser.body_limit(limit);
     body_parser.get().body() = req.sink;
@@ -207,10 +221,14 @@ awaitable<void> Server::Impl::session(std::shared_ptr<Connection> conn) {
   while (!stopping) {
     bhttp::request_parser<bhttp::empty_body> header;
     header.header_limit(static_cast<std::uint32_t>(config.max_header_bytes));
+    // The route's limit is applied once the route is known. (Not boost::none: Beast 1.74 compares
+    // the content length against the optional, and every length is "greater" than none.)
+    header.body_limit(std::numeric_limits<std::uint64_t>::max());
     conn->stream.expires_after(config.idle_timeout);
     beast::error_code ec;
     co_await bhttp::async_read_header(conn->stream, buffer, header, asio::redirect_error(use_awaitable, ec));
     if (ec) {
+      spdlog::debug("connection: header read ended: {}", ec.message());
       if (ec == bhttp::error::header_limit || (ec != bhttp::error::end_of_stream &&
                                                ec != beast::error::timeout &&
                                                ec != asio::error::operation_aborted &&
@@ -255,7 +273,8 @@ awaitable<void> Server::Impl::session(std::shared_ptr<Connection> conn) {
     out.set("X-Request-Id", req.request_id);
     const std::size_t bytes = res.body.size();
     if (req.method == Method::head) {
-      out.content_length(bytes);  // HEAD: the GET's length, no body
+      // HEAD: the GET's length (or the one the handler set without reading the body), no body.
+      if (!res.headers.get("content-length")) out.content_length(bytes);
     } else {
       out.body() = std::move(res.body);
       out.prepare_payload();

@@ -1,1 +1,8 @@
-# filled in below
+seampath_test(http_test LABEL unit
+  SOURCES
+    message_test.cpp
+    router_test.cpp
+    problem_metrics_test.cpp
+    url_test.cpp
+    server_test.cpp
+  DEPS seampath_http seampath_service)

@@ -17,6 +17,8 @@ enum class ErrorCode {
   out_of_range,  // read_range outside the blob
   io_error,      // filesystem or database failure
   conflict,      // operation not allowed in the object's current state
+  unavailable,   // the artifact service could not be reached or answered with a server error
+  invalid_content,  // the bytes are not what the reader expected (a mesh that does not parse)
 };
 
 struct Error {

@@ -5,11 +5,13 @@
 #include <functional>
 #include <string>
 
+#include "seampath/artifacts/artifact_client.hpp"
 #include "seampath/service/service.hpp"
 
 namespace seampath::service {
 
-using ComputeSetup = std::function<void(ServiceContext&)>;
+// The artifact client lives as long as the service; handlers may keep a reference to it.
+using ComputeSetup = std::function<void(ServiceContext&, artifacts::ArtifactClient&)>;
 
 int run_compute_service(int argc, char** argv, std::string name, std::uint16_t default_port,
                         ComputeSetup setup);
