@@ -19,8 +19,15 @@ namespace {
 constexpr std::string_view kSchemaDir = "schemas/";
 constexpr std::size_t kMaxReportedErrors = 20;
 
+// (Appends rather than operator+: GCC 12 warns falsely (-Wrestrict) on "literal" + string.)
+std::string schema_path(std::string_view name) {
+  std::string path(kSchemaDir);
+  path += name;
+  return path;
+}
+
 nlohmann::json load_schema_file(std::string_view name) {
-  const std::string_view* text = proto_file(std::string(kSchemaDir) + std::string(name));
+  const std::string_view* text = proto_file(schema_path(name));
   if (!text) throw std::out_of_range("unknown schema: " + std::string(name));
   return nlohmann::json::parse(*text);
 }
@@ -30,7 +37,8 @@ std::string to_pointer(const std::vector<std::string>& context) {
   std::string out;
   for (const auto& part : context) {
     if (part.size() >= 2 && part.front() == '[' && part.back() == ']') {
-      out += "/" + pointer_segment(part.substr(1, part.size() - 2));
+      out += '/';
+      out += pointer_segment(part.substr(1, part.size() - 2));
     }
   }
   return out;
@@ -41,8 +49,9 @@ FieldError to_field_error(const valijson::ValidationResults::Error& e) {
   FieldError f{to_pointer(e.context), e.description};
   constexpr std::string_view prefix = "Missing required property '";
   if (e.description.starts_with(prefix) && e.description.back() == '\'') {
-    f.pointer += "/" + pointer_segment(e.description.substr(prefix.size(),
-                                                            e.description.size() - prefix.size() - 1));
+    f.pointer += '/';
+    f.pointer += pointer_segment(
+        std::string_view(e.description).substr(prefix.size(), e.description.size() - prefix.size() - 1));
   }
   return f;
 }
@@ -85,7 +94,7 @@ const SchemaRegistry& SchemaRegistry::embedded() {
 }
 
 bool SchemaRegistry::has(std::string_view name) const {
-  return proto_file(std::string(kSchemaDir) + std::string(name)) != nullptr;
+  return proto_file(schema_path(name)) != nullptr;
 }
 
 std::vector<FieldError> SchemaRegistry::validate(std::string_view name, const nlohmann::json& doc) const {
