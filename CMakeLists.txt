@@ -23,6 +23,10 @@ include(cmake/SeampathHelpers.cmake)
 # Warnings for our own targets only (third-party headers are included as SYSTEM).
 add_library(seampath_warnings INTERFACE)
 target_compile_options(seampath_warnings INTERFACE -Wall -Wextra)
+# GCC 12 reports false -Wrestrict on ordinary std::string concatenation (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(seampath_warnings INTERFACE -Wno-restrict)
+endif()
 
 add_subdirectory(proto-json)
 add_subdirectory(common)

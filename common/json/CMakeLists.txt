@@ -2,5 +2,3 @@ seampath_library(seampath_json
   SOURCES src/field_error.cpp src/schema.cpp src/openapi_bundle.cpp
   PUBLIC_DEPS nlohmann_json::nlohmann_json
   PRIVATE_DEPS seampath_proto_json seampath_valijson)
-# GCC 12 reports a false -Wrestrict inside valijson's json_pointer.hpp (inlined libstdc++ code).
-set_source_files_properties(src/schema.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)

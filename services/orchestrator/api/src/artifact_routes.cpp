@@ -107,6 +107,26 @@ http::Response get_artifact(const ArtifactStore& store, http::Request& req) {
   return res;
 }
 
+http::Response stat_artifacts(const ArtifactStore& store, http::Request& req) {
+  auto body = service::parse_json_request(req, "artifact-stat-request.schema.json");
+  if (!body) return body.error();
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& text : (*body)["ids"]) {
+    auto id = artifacts::ArtifactId::parse(text.get<std::string>());  // the schema checked the form
+    auto info = id ? store.info(*id) : tl::make_unexpected(id.error());
+    if (info) {
+      nlohmann::json entry = to_json(*info);
+      entry["found"] = true;
+      out.push_back(std::move(entry));
+    } else if (info.error().code == artifacts::ErrorCode::not_found) {
+      out.push_back({{"id", text}, {"found", false}});
+    } else {
+      return artifacts::problem_for(info.error());
+    }
+  }
+  return service::json_ok(200, {{"artifacts", std::move(out)}});
+}
+
 }  // namespace
 
 void add_artifact_routes(http::Router& router, ArtifactStore& store) {
@@ -118,6 +138,10 @@ void add_artifact_routes(http::Router& router, ArtifactStore& store) {
     return std::make_shared<UploadSink>(store.begin_upload(std::move(type)));
   };
   router.add(http::Method::post, "/v1/artifacts", post_artifact, upload);
+  http::RouteOptions small_json;
+  small_json.max_body_bytes = 1 << 20;  // 1000 ids fit in ~75 KB
+  router.add(http::Method::post, "/v1/artifacts/stat",
+             [&store](http::Request& req) { return stat_artifacts(store, req); }, small_json);
   auto get = [&store](http::Request& req) { return get_artifact(store, req); };
   router.add(http::Method::get, "/v1/artifacts/{id}", get);
   router.add(http::Method::head, "/v1/artifacts/{id}", get);
