@@ -54,9 +54,15 @@ repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 log() { echo "launch.sh: $*" >&2; }
 die() { echo "launch.sh: error: $*" >&2; exit 1; }
 
+# usage 0: the whole header on stdout (--help); usage: the synopsis on stderr, exit 2.
 usage() {
-  sed -n '2,/^set -euo/{/^set -euo/d;s/^# \{0,1\}//;p}' "${BASH_SOURCE[0]}" >&2
-  exit "${1:-2}"
+  if [[ ${1:-2} == 0 ]]; then
+    sed -n '2,/^set -euo/{/^set -euo/d;s/^# \{0,1\}//;p}' "${BASH_SOURCE[0]}"
+    exit 0
+  fi
+  sed -n 's/^#   \(deploy\/launch.sh .*\)/usage: \1/p' "${BASH_SOURCE[0]}" >&2
+  echo "(deploy/launch.sh --help for the details)" >&2
+  exit 2
 }
 
 is_uint() { [[ $1 =~ ^[0-9]+$ ]]; }
@@ -170,19 +176,21 @@ wait_healthy() {
 
 # reserve_port: a port the kernel handed out for port 0, released again (see the header).
 reserve_port() {
-  local out="$run_dir/port-probe.out" pid line i
-  "$(binary_of export)" --bind "$HOST" --port 0 --artifacts-dir "$run_dir" --access-log false \
-    --log-level error </dev/null >"$out" 2>"$run_dir/port-probe.log" &
+  local probe="$run_dir/port-probe" pid line i
+  rm -rf "$probe" && mkdir -p "$probe"
+  "$(binary_of export)" --bind "$HOST" --port 0 --artifacts-dir "$probe" --access-log false \
+    --log-level error </dev/null >"$probe/out" 2>"$probe/log" &
   pid=$!
   for ((i = 0; i < 200; i++)); do
-    line="$(grep -m1 -E '^listening on [^ ]+:[0-9]+$' "$out" 2>/dev/null || true)"
+    line="$(grep -m1 -E '^listening on [^ ]+:[0-9]+$' "$probe/out" 2>/dev/null || true)"
     [[ -n $line ]] && break
     kill -0 "$pid" 2>/dev/null || break
     sleep 0.05
   done
-  kill -TERM "$pid" 2>/dev/null || true
+  # SIGKILL: the probe has served nothing, and a clean shutdown is not what it is for.
+  kill -KILL "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
-  rm -f "$out" "$run_dir/port-probe.log"
+  rm -rf "$probe"
   [[ -n $line ]] || { fail_msg="could not reserve an ephemeral port (probe with seampath-export failed)"; return 1; }
   reserved_port="${line##*:}"
 }
@@ -282,9 +290,15 @@ cmd_start() {
       die "$name (pid $pid) recorded in $run_dir is still running; stop it first: $0 stop --run-dir $run_dir"
     fi
   done
+  # State of an earlier run in this dir would be mistaken for this one's.
+  for name in "${SERVICES[@]}"; do
+    rm -f "$run_dir/$name".{pid,rc,out,log,port,health}
+  done
   rm -f "$run_dir/seampath.env"
 
   log "starting services from $build_dir, run dir $run_dir, ports: $( ((base_port == 0)) && echo ephemeral || echo "$base_port..$((base_port + 4))")"
+  trap 'log "interrupted; stopping the services already started"; stop_all 10 >&2 || true; exit 130' INT
+  trap 'log "terminated; stopping the services already started"; stop_all 10 >&2 || true; exit 143' TERM
   deadline=$((SECONDS + timeout))
   local attempt=1
   while :; do
@@ -310,6 +324,7 @@ cmd_start() {
     stop_all 10 >&2 || true
     exit 1
   done
+  trap - INT TERM
   write_env_file
 }
 

@@ -1,1 +1,14 @@
-# filled in below
+# End-to-end tests (label e2e): shell scripts that drive the deployment artefacts.
+
+# Static checks of deploy/docker-compose.yml and docker/Dockerfile; exit 77 (skipped) when
+# docker-compose is not installed.
+add_test(NAME compose_config
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/e2e/compose_config_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(compose_config PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TIMEOUT 60)
+
+# deploy/launch.sh on ephemeral ports: the five services start, answer /healthz, share
+# artifacts through the orchestrator and stop gracefully. Uses the service binaries of this
+# build tree (built by the default `all` target).
+add_test(NAME launcher_e2e
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launcher_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(launcher_e2e PROPERTIES LABELS e2e TIMEOUT 120)

@@ -93,14 +93,15 @@ tl::expected<ClientResponse, std::string> Client::request(Method method, std::st
   req.prepare_payload();
 
   stream.expires_after(config_.read_timeout);
-  ec = run_op(ioc, [&](auto handler) { bhttp::async_write(stream, req, handler); });
-  if (ec) return tl::unexpected("sending to " + where + " failed: " + ec.message());
+  const beast::error_code write_ec = run_op(ioc, [&](auto handler) { bhttp::async_write(stream, req, handler); });
+  // A server may answer early (413) and stop reading; its response is still worth reading.
 
   beast::flat_buffer buffer;
   bhttp::response_parser<bhttp::string_body> parser;
   parser.body_limit(config_.max_response_bytes);
   parser.skip(method == Method::head);
   ec = run_op(ioc, [&](auto handler) { bhttp::async_read(stream, buffer, parser, handler); });
+  if (ec && write_ec) return tl::unexpected("sending to " + where + " failed: " + write_ec.message());
   if (ec) return tl::unexpected("reading the response from " + where + " failed: " + ec.message());
 
   ClientResponse out;

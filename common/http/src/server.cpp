@@ -1,5 +1,6 @@
 #include "seampath/http/server.hpp"
 
+#include <array>
 #include <atomic>
 #include <limits>
 #include <mutex>
@@ -29,11 +30,31 @@ using asio::use_awaitable;
 
 namespace {
 
-struct Connection {
-  explicit Connection(tcp::socket s) : stream(std::move(s)) {}
+// Everything here is touched only on the connection's strand.
+struct Connection : std::enable_shared_from_this<Connection> {
+  explicit Connection(tcp::socket s) : stream(std::move(s)), timer(stream.get_executor()) {}
   beast::tcp_stream stream;
-  bool busy = false;  // touched only on the connection's strand
+  asio::steady_timer timer;
+  bool busy = false;
+  bool timed_out = false;
+
+  // Our own deadline rather than tcp_stream's expiry: that one closes the socket, and a
+  // stalled request should still get its 408 before the connection closes.
+  void arm(std::chrono::milliseconds timeout) {
+    timed_out = false;
+    timer.expires_after(timeout);
+    timer.async_wait([weak = weak_from_this()](beast::error_code ec) {
+      auto self = weak.lock();
+      if (ec || !self) return;
+      self->timed_out = true;
+      beast::error_code ignored;
+      self->stream.socket().cancel(ignored);
+    });
+  }
+  void disarm() { timer.cancel(); }
 };
+
+constexpr std::size_t kMaxLingerBytes = 16u << 20;
 
 std::string new_request_id() {
   thread_local std::mt19937_64 rng{std::random_device{}()};
@@ -167,13 +188,14 @@ awaitable<Response> Server::Impl::serve(Connection& conn, beast::flat_buffer& bu
     co_return problem_response(413, fmt::format("The body of {} bytes exceeds the limit of {} bytes.",
                                                 *header.content_length(), limit));
   }
+  beast::error_code ec;
+  conn.arm(config.read_timeout);
   if (body_expected) {
     if (auto expect = req.headers.get("expect"); expect && *expect == "100-continue") {
       bhttp::response<bhttp::empty_body> cont{bhttp::status::continue_, header.get().version()};
-      co_await bhttp::async_write(conn.stream, cont, use_awaitable);
+      co_await bhttp::async_write(conn.stream, cont, asio::redirect_error(use_awaitable, ec));
     }
   }
-  beast::error_code ec;
   if (route.options.sink) {
     req.sink = route.options.sink(req);
     if (!req.sink) {  // the factory refused the request up front; its handler says why
@@ -190,12 +212,13 @@ awaitable<Response> Server::Impl::serve(Connection& conn, beast::flat_buffer& bu
     co_await bhttp::async_read(conn.stream, buffer, body_parser, asio::redirect_error(use_awaitable, ec));
     req.body = std::move(body_parser.get().body());
   }
+  conn.disarm();
   if (ec && ec != detail::sink_aborted()) {
     close = true;
     if (ec == bhttp::error::body_limit) {
       co_return problem_response(413, fmt::format("The body exceeds the limit of {} bytes.", limit));
     }
-    if (ec == beast::error::timeout) {
+    if (conn.timed_out) {
       co_return problem_response(408, "The request body did not arrive within the read timeout.");
     }
     co_return problem_response(400, "The request body is incomplete or malformed: " + ec.message() + ".");
@@ -224,13 +247,13 @@ awaitable<void> Server::Impl::session(std::shared_ptr<Connection> conn) {
     // The route's limit is applied once the route is known. (Not boost::none: Beast 1.74 compares
     // the content length against the optional, and every length is "greater" than none.)
     header.body_limit(std::numeric_limits<std::uint64_t>::max());
-    conn->stream.expires_after(config.idle_timeout);
+    conn->arm(config.idle_timeout);
     beast::error_code ec;
     co_await bhttp::async_read_header(conn->stream, buffer, header, asio::redirect_error(use_awaitable, ec));
+    conn->disarm();
     if (ec) {
       spdlog::debug("connection: header read ended: {}", ec.message());
       if (ec == bhttp::error::header_limit || (ec != bhttp::error::end_of_stream &&
-                                               ec != beast::error::timeout &&
                                                ec != asio::error::operation_aborted &&
                                                ec != asio::error::eof && buffer.size() > 0)) {
         // A broken or oversized header still gets an answer before the connection closes.
@@ -247,7 +270,6 @@ awaitable<void> Server::Impl::session(std::shared_ptr<Connection> conn) {
     }
     conn->busy = true;
     const auto start = std::chrono::steady_clock::now();
-    conn->stream.expires_after(config.read_timeout);
 
     Request req;
     req.method = detail::from_verb(header.get().method());
@@ -281,15 +303,26 @@ awaitable<void> Server::Impl::session(std::shared_ptr<Connection> conn) {
     }
     close = close || res.close || stopping;
     out.keep_alive(!close);
-    conn->stream.expires_after(config.read_timeout);
+    conn->arm(config.read_timeout);  // a client that does not read its response is dropped
     co_await bhttp::async_write(conn->stream, out, asio::redirect_error(use_awaitable, ec));
+    conn->disarm();
     log_access(req, res, bytes,
                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     conn->busy = false;
     if (ec || close) break;
   }
+  // Lingering close: discard what the client still sends (an unread body after an early 413),
+  // so that closing does not reset the connection before the client has read the response.
   beast::error_code ignored;
   conn->stream.socket().shutdown(tcp::socket::shutdown_send, ignored);
+  conn->arm(std::chrono::milliseconds(1000));
+  std::array<char, 16384> discard;
+  for (std::size_t drained = 0; drained < kMaxLingerBytes;) {
+    beast::error_code rec;
+    drained += co_await conn->stream.async_read_some(asio::buffer(discard), asio::redirect_error(use_awaitable, rec));
+    if (rec) break;
+  }
+  conn->disarm();
   conn->stream.close();
   std::lock_guard lock(connections_mutex);
   connections.erase(conn);
@@ -311,12 +344,14 @@ void Server::Impl::begin_shutdown() {
   beast::error_code ec;
   acceptor.close(ec);
   signals.cancel(ec);
-  std::lock_guard lock(connections_mutex);
-  for (const auto& conn : connections) {
-    // Idle keep-alive connections close now; busy ones finish their response first.
-    asio::post(conn->stream.get_executor(), [conn] {
-      if (!conn->busy) conn->stream.socket().cancel();
-    });
+  {
+    std::lock_guard lock(connections_mutex);
+    for (const auto& conn : connections) {
+      // Idle keep-alive connections close now; busy ones finish their response first.
+      asio::post(conn->stream.get_executor(), [conn] {
+        if (!conn->busy) conn->stream.socket().cancel();
+      });
+    }
   }
   poll_drain(std::chrono::steady_clock::now() + config.drain_timeout);
 }

@@ -2,6 +2,7 @@
 
 #include <map>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -44,14 +45,25 @@ std::string to_pointer(const std::vector<std::string>& context) {
   return out;
 }
 
-// "Missing required property 'x'" is reported at the parent; point at the missing field.
+// valijson reports a missing or an unexpected property at its parent object, naming it last in
+// the message ("Missing required property 'ids'."); point at the property itself.
+std::optional<std::string> named_property(std::string_view d) {
+  const bool names_one = d.starts_with("Missing required property") ||
+                         d.find("'additionalProperties' constraints") != std::string_view::npos;
+  if (!names_one) return std::nullopt;
+  if (d.ends_with('.')) d.remove_suffix(1);
+  if (!d.ends_with('\'')) return std::nullopt;
+  d.remove_suffix(1);
+  const std::size_t open = d.rfind('\'');
+  if (open == std::string_view::npos) return std::nullopt;
+  return std::string(d.substr(open + 1));
+}
+
 FieldError to_field_error(const valijson::ValidationResults::Error& e) {
   FieldError f{to_pointer(e.context), e.description};
-  constexpr std::string_view prefix = "Missing required property '";
-  if (e.description.starts_with(prefix) && e.description.back() == '\'') {
+  if (auto name = named_property(e.description)) {
     f.pointer += '/';
-    f.pointer += pointer_segment(
-        std::string_view(e.description).substr(prefix.size(), e.description.size() - prefix.size() - 1));
+    f.pointer += pointer_segment(*name);
   }
   return f;
 }
