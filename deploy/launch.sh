@@ -25,9 +25,13 @@
 #   service, "<name> pid <pid>: exit <code>", and exits 0 only if every service exited 0.
 #   Stopping again reports the recorded exit codes.
 #
+# status
+#   One line per service: running (pid, URL) or not (its exit code); exits 0 only if all run.
+#
 # Run dir layout: <name>.pid (the service's pid), <name>.port, <name>.out (its stdout, the
-# "listening on HOST:PORT" line), <name>.log (its stderr: the log), <name>.rc (its exit code,
-# written once it has exited), data/ (the orchestrator's --data-dir), seampath.env.
+# "listening on HOST:PORT" line), <name>.log (its stderr: the log), <name>.health (its last
+# /healthz body), <name>.rc (its exit code, written once it has exited), data/ (the
+# orchestrator's --data-dir), seampath.env.
 #
 # How ports are resolved. Compute services need the orchestrator's URL (--artifacts-url) and
 # the orchestrator needs theirs (--cad-url, ...), so with fixed ports every URL is known up

@@ -104,9 +104,14 @@ json_field() {
 
 step "sample job: artifact round trip of $(basename "$sample")"
 orch="$SEAMPATH_ORCHESTRATOR_URL"
+# With SEAMPATH_TOKENS set the services require a bearer token on /v1: use the first one.
+auth=()
+if [[ -n ${SEAMPATH_TOKENS:-} ]]; then
+  auth=(-H "Authorization: Bearer ${SEAMPATH_TOKENS%%,*}")
+fi
 size="$(wc -c <"$sample" | tr -d ' ')"
 expected_id="sha256:$(sha256sum "$sample" | cut -d' ' -f1)"
-response="$(curl -sS -m 30 -X POST -H "Content-Type: $sample_type" --data-binary "@$sample" \
+response="$(curl -sS -m 30 "${auth[@]}" -X POST -H "Content-Type: $sample_type" --data-binary "@$sample" \
   -w '\n%{http_code}' "$orch/v1/artifacts")" || fail "POST $orch/v1/artifacts: curl failed"
 code="${response##*$'\n'}"
 body="${response%$'\n'*}"
@@ -118,7 +123,7 @@ echo "uploaded:  $body"
 [[ "$(json_field media_type "$body")" == "$sample_type" ]] || fail "media type not kept: $body"
 
 fetched="$run_dir/fetched.ply"
-code="$(curl -sS -m 30 -o "$fetched" -D "$run_dir/fetched.headers" -w '%{http_code}' "$orch/v1/artifacts/$id")" ||
+code="$(curl -sS -m 30 "${auth[@]}" -o "$fetched" -D "$run_dir/fetched.headers" -w '%{http_code}' "$orch/v1/artifacts/$id")" ||
   fail "GET $orch/v1/artifacts/$id: curl failed"
 [[ $code == 200 ]] || fail "GET /v1/artifacts/$id answered $code: $(head -c 500 "$fetched")"
 fetched_id="sha256:$(sha256sum "$fetched" | cut -d' ' -f1)"

@@ -62,6 +62,9 @@ flag_value() {
   return 1
 }
 
+# Hermetic: no SEAMPATH_* setting of the caller (tokens, a directory, ports) reaches the services.
+while IFS= read -r var; do unset "$var"; done < <(compgen -e | grep '^SEAMPATH_' || true)
+
 command -v curl >/dev/null || fatal "curl not found (deploy/install-deps.sh installs it)"
 for name in "${services[@]}"; do
   [[ -x $build_dir/services/$name/seampath-$name ]] ||

@@ -303,11 +303,12 @@ awaitable<void> Server::Impl::session(std::shared_ptr<Connection> conn) {
     }
     close = close || res.close || stopping;
     out.keep_alive(!close);
+    // Counted before the write, so that a client's next request already sees it in /metrics.
+    log_access(req, res, bytes,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     conn->arm(config.read_timeout);  // a client that does not read its response is dropped
     co_await bhttp::async_write(conn->stream, out, asio::redirect_error(use_awaitable, ec));
     conn->disarm();
-    log_access(req, res, bytes,
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     conn->busy = false;
     if (ec || close) break;
   }
@@ -349,7 +350,8 @@ void Server::Impl::begin_shutdown() {
     for (const auto& conn : connections) {
       // Idle keep-alive connections close now; busy ones finish their response first.
       asio::post(conn->stream.get_executor(), [conn] {
-        if (!conn->busy) conn->stream.socket().cancel();
+        beast::error_code ignored;  // the connection may have closed meanwhile
+        if (!conn->busy) conn->stream.socket().cancel(ignored);
       });
     }
   }
@@ -393,9 +395,20 @@ void Server::run() {
   });
   asio::co_spawn(s.ioc, s.accept_loop(), asio::detached);
   unsigned threads = s.config.io_threads ? s.config.io_threads : std::max(1u, std::thread::hardware_concurrency());
+  // A handler that throws must not take the process down: log it and keep serving.
+  auto run_loop = [&s] {
+    for (;;) {
+      try {
+        s.ioc.run();
+        return;
+      } catch (const std::exception& e) {
+        spdlog::error("I/O handler failed: {}", e.what());
+      }
+    }
+  };
   std::vector<std::thread> extra;
-  for (unsigned i = 1; i < threads; ++i) extra.emplace_back([&s] { s.ioc.run(); });
-  s.ioc.run();
+  for (unsigned i = 1; i < threads; ++i) extra.emplace_back(run_loop);
+  run_loop();
   for (auto& t : extra) t.join();
   s.pool.stop();
   s.pool.join();
