@@ -92,7 +92,7 @@ live_pid() {
   is_uint "$pid" || return 1
   kill -0 "$pid" 2>/dev/null || return 1
   # Guard against a recycled pid: the process must still be our binary.
-  tr '\0' ' ' <"/proc/$pid/cmdline" 2>/dev/null | grep -q "seampath-$name" || return 1
+  tr '\0' ' ' 2>/dev/null <"/proc/$pid/cmdline" | grep -q "seampath-$name" || return 1
   echo "$pid"
 }
 

@@ -20,7 +20,12 @@ WORKDIR /src
 COPY deploy/install-deps.sh deploy/install-deps.sh
 RUN deploy/install-deps.sh && rm -rf /var/lib/apt/lists/*
 
-COPY . .
+# Only the sources the build needs (no .git, no local build directories; no .dockerignore needed).
+COPY CMakeLists.txt ./
+COPY cmake cmake
+COPY proto-json proto-json
+COPY common common
+COPY services services
 
 # Build outside the source tree so that a build/ directory copied from a checkout (with its own
 # CMakeCache.txt) cannot get in the way.

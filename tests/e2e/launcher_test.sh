@@ -181,7 +181,7 @@ for name in "${services[@]}"; do
     fail "$name did not exit 0 on SIGTERM: $(grep -E "^$name " <<<"$stop_out" || echo 'not reported')"
   fi
   pid="$(cat "$run_dir/$name.pid")"
-  if kill -0 "$pid" 2>/dev/null && tr '\0' ' ' <"/proc/$pid/cmdline" 2>/dev/null | grep -q "seampath-$name"; then
+  if kill -0 "$pid" 2>/dev/null && tr '\0' ' ' 2>/dev/null <"/proc/$pid/cmdline" | grep -q "seampath-$name"; then
     fail "$name (pid $pid) still running after stop"
     kill -KILL "$pid" 2>/dev/null || true
   fi
