@@ -81,7 +81,7 @@ int run_service(int argc, char** argv, const ServiceSpec& spec) {
     ("help", "print the options and exit")
     ("bind", po::value<std::string>()->default_value(defaults.bind), "address to listen on")
     ("port", po::value<std::uint16_t>()->default_value(spec.default_port), "port; 0 = ephemeral")
-    ("io-threads", po::value<unsigned>()->default_value(0), "I/O threads; 0 = one per core")
+    ("io-threads", po::value<unsigned>()->default_value(1), "I/O threads; 0 = one per core")
     ("workers", po::value<unsigned>()->default_value(0), "handler worker threads; 0 = one per core")
     ("max-queue", po::value<std::size_t>()->default_value(defaults.max_queue), "handlers waiting beyond the workers before 503")
     ("max-body-bytes", po::value<std::size_t>()->default_value(defaults.max_body_bytes), "default request body limit")

@@ -16,7 +16,7 @@ namespace seampath::http {
 struct ServerConfig {
   std::string bind = "127.0.0.1";
   std::uint16_t port = 0;  // 0: ephemeral
-  unsigned io_threads = 0;  // 0: one per core
+  unsigned io_threads = 1;  // 0: one per core. One is fastest here: handlers that do real work run on the workers
   unsigned workers = 0;     // 0: one per core
   std::size_t max_queue = 256;  // handlers waiting for a worker beyond this get 503
   std::size_t max_header_bytes = 16 * 1024;
