@@ -1,5 +1,6 @@
 #include "seampath/http/router.hpp"
 
+#include <algorithm>
 #include <exception>
 
 #include <spdlog/spdlog.h>
@@ -44,6 +45,13 @@ bool match_segments(const Route& route, const std::vector<std::string>& segments
   return true;
 }
 
+// Literal segments beat parameters ("/items/special" over "/items/{id}"), whatever the order
+// the routes were added in.
+int specificity(const Route& route) {
+  return static_cast<int>(std::count_if(route.segments.begin(), route.segments.end(),
+                                        [](const std::string& s) { return !is_param(s); }));
+}
+
 thread_local std::string t_request_id;
 
 }  // namespace
@@ -58,15 +66,28 @@ void Router::add(Method method, std::string pattern, Handler handler, RouteOptio
 RouteMatch Router::match(Request& req) const {
   RouteMatch result;
   const auto segments = split_path(req.path);
+  std::vector<Method> allowed;
+  int best = -1;
+  bool best_exact = false;
   for (const Route& route : routes_) {
     if (!match_segments(route, segments, nullptr)) continue;
     result.path_exists = true;
-    if (!result.allow.empty()) result.allow += ", ";
-    result.allow += to_string(route.method);
+    if (std::find(allowed.begin(), allowed.end(), route.method) == allowed.end()) {
+      allowed.push_back(route.method);
+    }
     // HEAD is served by the GET route when no HEAD route exists (the server drops the body).
-    bool method_ok = route.method == req.method ||
-                     (req.method == Method::head && route.method == Method::get);
-    if (method_ok && (!result.route || route.method == req.method)) result.route = &route;
+    const bool exact = route.method == req.method;
+    if (!exact && !(req.method == Method::head && route.method == Method::get)) continue;
+    const int score = specificity(route);
+    if (score > best || (score == best && exact && !best_exact)) {
+      result.route = &route;
+      best = score;
+      best_exact = exact;
+    }
+  }
+  for (Method m : allowed) {
+    if (!result.allow.empty()) result.allow += ", ";
+    result.allow += to_string(m);
   }
   if (result.route) {
     req.params.clear();

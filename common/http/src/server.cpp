@@ -153,7 +153,8 @@ awaitable<void> Server::Impl::accept_loop() {
 }
 
 Response Server::Impl::authorize(const Route& route, const Request& req) const {
-  if (config.tokens.empty() || route.options.open || !req.path.starts_with("/v1/")) return {};
+  // Decided on the matched pattern, not the raw path: "//v1/x" matches "/v1/x" too.
+  if (config.tokens.empty() || route.options.open || !route.pattern.starts_with("/v1/")) return {};
   auto auth = req.headers.get("authorization");
   if (auth && auth->starts_with("Bearer ")) {
     std::string_view token = auth->substr(7);

@@ -97,9 +97,6 @@ TEST(Router, WrongMethodIs405WithAllowListingEveryMethodOfThePath) {
 }
 
 TEST(Router, AllowHasNoDuplicatesWhenLiteralAndParamRoutesOverlap) {
-  GTEST_SKIP() << "library bug: Router::match (common/http/src/router.cpp) appends a method to "
-                  "Allow once per matching route, so GET /items/{id} + GET /items/special give "
-                  "\"GET, GET, PUT\" for DELETE /items/special";
   Router router;
   router.add(Method::get, "/items/{id}", reply("param"));
   router.add(Method::get, "/items/special", reply("literal"));
@@ -112,9 +109,6 @@ TEST(Router, AllowHasNoDuplicatesWhenLiteralAndParamRoutesOverlap) {
 }
 
 TEST(Router, LiteralRouteRegisteredFirstIsNotShadowedByLaterParamRoute) {
-  GTEST_SKIP() << "library bug: Router::match (common/http/src/router.cpp) lets the last "
-                  "registered matching route win, so GET /items/{id} added after GET "
-                  "/items/special serves /items/special";
   Router router;
   router.add(Method::get, "/items/special", reply("literal"));
   router.add(Method::get, "/items/{id}", reply("param"));

@@ -228,9 +228,6 @@ TEST_F(ServerTest, TokensGuardV1Routes) {
 }
 
 TEST_F(ServerTest, TokensCannotBeBypassedWithADoubleSlash) {
-  GTEST_SKIP() << "library bug: Server::Impl::authorize (common/http/src/server.cpp) checks "
-                  "req.path.starts_with(\"/v1/\") while the router ignores empty segments, so "
-                  "GET //v1/secret reaches the /v1/secret handler without a token (200, not 401)";
   ServerConfig config;
   config.tokens = {"tok-one"};
   TestServer s(router, config);

@@ -62,7 +62,9 @@ TEST(Schema, WrongQuaternionLengthIsRejected) {
 TEST(Schema, AdditionalPropertyIsRejected) {
   json pose = valid_pose();
   pose["scale"] = 2;
-  EXPECT_FALSE(registry().validate("pose.schema.json", pose).empty());
+  const auto errors = registry().validate("pose.schema.json", pose);
+  ASSERT_FALSE(errors.empty());
+  EXPECT_TRUE(has_pointer(errors, "/scale")) << describe(errors);
 }
 
 TEST(Schema, NonObjectPoseIsRejected) {
