@@ -14,6 +14,8 @@ PACKAGES=(
   libsqlite3-dev libspdlog-dev libfmt-dev libexpected-dev libssl-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev wrk docker-compose
+  # peers compared side by side in tests/bench (never linked into the services)
+  libopen3d-dev
 )
 
 missing=()

@@ -1,5 +1,15 @@
-# Benchmarks print figures; they are never timed tests. `cmake --build build --target bench_http`.
+# Benchmarks print figures; they are never timed tests.
+#   cmake --build build --target bench_http      (wrk against the HTTP layer)
+#   build/tests/bench/cad_pick/bench_cad_pick    (picking vs raw Embree vs Open3D)
+#   build/tests/bench/cad_visible/bench_cad_visible
 add_custom_target(bench_http
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/http_wrk.sh ${PROJECT_BINARY_DIR}
   DEPENDS seampath-orchestrator
   USES_TERMINAL)
+# Open3D is only a peer to compare against; without it the comparison column is left out.
+find_package(Open3D QUIET)
+foreach(dir cad_pick cad_visible)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

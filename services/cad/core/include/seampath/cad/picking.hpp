@@ -1,0 +1,39 @@
+#pragma once
+// DESIGN.md §3: a pick is a ray; p1 = where it enters the mesh's bounding box (approach point),
+// p2 = its first exact hit on the triangles (the weld point).
+#include <optional>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "seampath/cad/ray_scene.hpp"
+#include "seampath/geometry/types.hpp"
+
+namespace seampath::cad {
+
+struct Pick {
+  bool hit = false;
+  geom::Vec3 p1 = geom::Vec3::Zero();
+  geom::Vec3 p2 = geom::Vec3::Zero();
+  std::uint32_t triangle = 0;
+  double u = 0, v = 0;        // barycentrics of p2 in its triangle
+  double distance = 0;        // |p2 − origin| in mm
+  geom::Vec3 normal = geom::Vec3::Zero();  // the triangle's unit face normal
+};
+
+// Slab test: the [t_enter, t_exit] interval of the ray inside the box, if any (t ≥ 0 only).
+std::optional<std::pair<double, double>> ray_box_interval(const Ray& ray, const geom::Aabb& box);
+
+// p1 = origin + max(t_enter, 0)·d (a ray starting inside the box enters at its origin).
+std::vector<Pick> pick(const RayScene& scene, const geom::TriangleMesh& mesh, std::span<const Ray> rays,
+                       unsigned threads = 0);
+
+// An HMI click: pixel (u, v) of a pinhole camera (OpenCV convention: z forward, x right, y down;
+// pose = camera → base) unprojected to a ray from the camera centre.
+struct PinholeCamera {
+  geom::Pose pose;
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+};
+Ray unproject(const PinholeCamera& camera, double u, double v);
+
+}  // namespace seampath::cad
