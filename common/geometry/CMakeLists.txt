@@ -4,6 +4,7 @@ seampath_library(seampath_geometry
   SOURCES
     src/types.cpp
     src/json_codec.cpp
+    src/ply.cpp
   PUBLIC_DEPS
     Eigen3::Eigen
     nlohmann_json::nlohmann_json

@@ -2,5 +2,5 @@
 #include "seampath/service/compute_service.hpp"
 
 int main(int argc, char** argv) {
-  return seampath::service::run_compute_service(argc, argv, "registration", 8083, {});
+  return seampath::service::run_compute_service(argc, argv, "registration", 8083, {}, {});
 }

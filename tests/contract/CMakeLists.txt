@@ -10,3 +10,5 @@ seampath_test(contract_orchestrator_artifacts LABEL contract SOURCES orchestrato
   DEPS seampath_contract_harness seampath_artifacts)
 add_dependencies(contract_shared_endpoints ${SEAMPATH_SERVICE_BINARIES})
 add_dependencies(contract_orchestrator_artifacts seampath-orchestrator)
+seampath_test(contract_cad LABEL contract SOURCES cad_test.cpp DEPS seampath_contract_harness seampath_artifacts)
+add_dependencies(contract_cad seampath-cad)

@@ -3,41 +3,16 @@
 // invalid JSON, schema violations, bearer tokens.
 #include <filesystem>
 
-#include "contract_helpers.hpp"
+#include "service_test.hpp"
 #include "seampath/artifacts/sha256.hpp"
 
 namespace seampath::contract {
 namespace {
 
-class OrchestratorArtifacts : public ::testing::Test {
+class OrchestratorArtifacts : public ServiceTest {
  protected:
-  void SetUp() override { start({}); }
-  void TearDown() override {
-    service_.reset();
-    std::filesystem::remove_all(dir_);
-  }
-  void start(std::vector<std::string> extra) {
-    service_.reset();
-    dir_ = std::filesystem::temp_directory_path() / ("seampath-contract-orch-" + std::to_string(::getpid()));
-    std::vector<std::string> args = {"--data-dir", dir_.string(), "--access-log", "false",
-                                     "--max-artifact-bytes", "4096", "--read-timeout-ms", "1000"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    service_ = std::make_unique<ServiceProcess>(service_binary("orchestrator"), args);
-  }
-  http::ClientResponse post(const std::string& target, const std::string& body, const std::string& type) {
-    http::Headers h;
-    h.set("content-type", type);
-    auto r = client_for(*service_).request(http::Method::post, target, body, h);
-    EXPECT_TRUE(r) << r.error();
-    return r ? *r : http::ClientResponse{};
-  }
-  http::ClientResponse get(const std::string& target, http::Headers h = {}) {
-    auto r = client_for(*service_).request(http::Method::get, target, {}, h);
-    EXPECT_TRUE(r) << r.error();
-    return r ? *r : http::ClientResponse{};
-  }
-  std::filesystem::path dir_;
-  std::unique_ptr<ServiceProcess> service_;
+  OrchestratorArtifacts()
+      : ServiceTest("orchestrator", "--data-dir", {"--max-artifact-bytes", "4096", "--read-timeout-ms", "1000"}) {}
 };
 
 TEST_F(OrchestratorArtifacts, UploadIsAddressedBySha256OfItsBytes) {
@@ -80,11 +55,10 @@ TEST_F(OrchestratorArtifacts, GetReturnsTheBytesWithEtagRangesAndHead) {
   EXPECT_TRUE(is_problem(outside, 416));
   EXPECT_EQ(outside.headers.get("content-range"), "bytes */10");
 
-  auto head = client_for(*service_).request(http::Method::head, "/v1/artifacts/" + id);
-  ASSERT_TRUE(head);
-  EXPECT_EQ(head->status, 200u);
-  EXPECT_EQ(head->headers.get("content-length"), "10");
-  EXPECT_TRUE(head->body.empty());
+  auto head = send(http::Method::head, "/v1/artifacts/" + id, {}, {});
+  EXPECT_EQ(head.status, 200u);
+  EXPECT_EQ(head.headers.get("content-length"), "10");
+  EXPECT_TRUE(head.body.empty());
 }
 
 TEST_F(OrchestratorArtifacts, BadAndUnknownIdsAreProblems) {

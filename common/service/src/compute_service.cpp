@@ -8,11 +8,12 @@ namespace po = boost::program_options;
 namespace seampath::service {
 
 int run_compute_service(int argc, char** argv, std::string name, std::uint16_t default_port,
-                        ComputeSetup setup) {
+                        ComputeOptions extra_options, ComputeSetup setup) {
   ServiceSpec spec;
   spec.name = std::move(name);
   spec.default_port = default_port;
-  spec.add_options = [](po::options_description& desc) {
+  spec.add_options = [extra_options](po::options_description& desc) {
+    if (extra_options) extra_options(desc);
     desc.add_options()
       ("artifacts-url", po::value<std::string>()->default_value("http://127.0.0.1:8080"), "orchestrator URL for artifacts")
       ("artifacts-dir", po::value<std::string>()->default_value(""), "local artifact directory (standalone)");

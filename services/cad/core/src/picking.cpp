@@ -1,1 +1,97 @@
-// implemented in issue 3
+// DESIGN.md §3: p1 (bounding-box entry, the approach point) and p2 (exact first hit, the weld
+// point) for each pick ray, and the pinhole unprojection of an HMI click.
+#include "seampath/cad/picking.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "ray_parallel.hpp"
+
+namespace seampath::cad {
+namespace {
+
+using geom::Vec3;
+
+// Rays per block: RayScene hides its own memory latency inside a block, and pick() then
+// prefetches the block's face normals together (one cache miss each on a large mesh).
+constexpr std::size_t kBlock = 64;
+
+Pick to_pick(const Ray& ray, const RayHit& hit, const geom::Aabb& box, const geom::TriangleMesh& mesh) {
+  Pick pick;
+  if (!hit.hit) return pick;
+  // A ray missing the box cannot hit a triangle inside it: reported as a miss even if float
+  // rounding in Embree grazed one.
+  const auto interval = ray_box_interval(ray, box);
+  if (!interval) return pick;
+  pick.hit = true;
+  pick.p1 = ray.origin + interval->first * ray.direction;
+  pick.p2 = ray.origin + hit.t * ray.direction;
+  pick.triangle = hit.triangle;
+  pick.u = hit.u;
+  pick.v = hit.v;
+  pick.distance = (pick.p2 - ray.origin).norm();
+  // The mesh's own normals when it has them (they may come from the CAD file); otherwise the
+  // geometric one RayScene computed by the same rule as geom::compute_face_normals.
+  const bool given = mesh.face_normals.size() == mesh.triangles.size();
+  pick.normal = given ? mesh.face_normals[hit.triangle] : hit.normal;
+  return pick;
+}
+
+void pick_block(const RayScene& scene, const geom::TriangleMesh& mesh, const geom::Aabb& box,
+                std::span<const Ray> rays, Pick* out) {
+  RayHit hits[kBlock];
+  // Search from the ray origin, not from t_enter: a hit exactly on the box face must count.
+  scene.intersect_into(rays, std::span(hits, rays.size()));
+  if (mesh.face_normals.size() == mesh.triangles.size())
+    for (std::size_t i = 0; i < rays.size(); ++i)
+      if (hits[i].hit) __builtin_prefetch(&mesh.face_normals[hits[i].triangle]);
+  for (std::size_t i = 0; i < rays.size(); ++i) out[i] = to_pick(rays[i], hits[i], box, mesh);
+}
+
+}  // namespace
+
+std::optional<std::pair<double, double>> ray_box_interval(const Ray& ray, const geom::Aabb& box) {
+  if (box.empty()) return std::nullopt;
+  double t_enter = 0;  // clamped: the part of the line behind the origin is not on the ray
+  double t_exit = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    const double o = ray.origin[k], d = ray.direction[k];
+    if (d == 0) {
+      // Parallel to this slab: inside it for every t or for none. Handled apart because
+      // (min − o)/0 is NaN when o lies on the face, which would poison min/max below.
+      if (o < box.min[k] || o > box.max[k]) return std::nullopt;
+      continue;
+    }
+    double t0 = (box.min[k] - o) / d, t1 = (box.max[k] - o) / d;  // divisions: correctly rounded
+    if (t0 > t1) std::swap(t0, t1);
+    t_enter = std::max(t_enter, t0);
+    t_exit = std::min(t_exit, t1);
+    if (t_enter > t_exit) return std::nullopt;  // inclusive: a ray grazing a face or edge enters
+  }
+  return std::pair{t_enter, t_exit};
+}
+
+std::vector<Pick> pick(const RayScene& scene, const geom::TriangleMesh& mesh, std::span<const Ray> rays,
+                       unsigned threads) {
+  // The scene keeps the box of the mesh it was built from: a single click on a large mesh must
+  // not rescan its vertices. The count check catches a scene paired with another mesh.
+  if (scene.triangle_count() != mesh.triangles.size())
+    throw std::invalid_argument("pick: the scene was built from a different mesh");
+  std::vector<Pick> picks(rays.size());
+  const geom::Aabb& box = scene.bounds();
+  detail::parallel_chunks(rays.size(), threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t b = begin; b < end; b += kBlock)
+      pick_block(scene, mesh, box, rays.subspan(b, std::min(kBlock, end - b)), picks.data() + b);
+  });
+  return picks;
+}
+
+Ray unproject(const PinholeCamera& camera, double u, double v) {
+  // OpenCV pinhole: pixel (u, v) ↔ camera-frame direction ((u − cx)/fx, (v − cy)/fy, 1).
+  const Vec3 d_camera((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1.0);
+  return Ray{camera.pose.position, (camera.pose.to_isometry().linear() * d_camera).normalized()};
+}
+
+}  // namespace seampath::cad

@@ -13,7 +13,10 @@ namespace seampath::service {
 // The artifact client lives as long as the service; handlers may keep a reference to it.
 using ComputeSetup = std::function<void(ServiceContext&, artifacts::ArtifactClient&)>;
 
+// Service-specific flags, added to the shared ones (each also read from SEAMPATH_<FLAG>).
+using ComputeOptions = std::function<void(boost::program_options::options_description&)>;
+
 int run_compute_service(int argc, char** argv, std::string name, std::uint16_t default_port,
-                        ComputeSetup setup);
+                        ComputeOptions extra_options, ComputeSetup setup);
 
 }  // namespace seampath::service

@@ -15,7 +15,7 @@ namespace seampath::cad {
 enum class Units { mm, m, in };
 
 struct LoadOptions {
-  std::string format;  // "stl", "obj", "ply", "gltf", "glb", "off", "3mf"; empty: detect from the bytes
+  std::string format{};  // "stl", "obj", "ply", "gltf", "glb", "off", "3mf"; empty: detect from the bytes
   Units units = Units::mm;
   std::size_t max_triangles = 5'000'000;
 };

@@ -24,7 +24,11 @@ struct Pick {
 // Slab test: the [t_enter, t_exit] interval of the ray inside the box, if any (t ≥ 0 only).
 std::optional<std::pair<double, double>> ray_box_interval(const Ray& ray, const geom::Aabb& box);
 
-// p1 = origin + max(t_enter, 0)·d (a ray starting inside the box enters at its origin).
+// p1 = origin + max(t_enter, 0)·d (a ray starting inside the box enters at its origin), with the
+// box of the mesh the scene was built from (RayScene::bounds()); p2 = the scene's refined hit.
+// A ray that misses the box or the triangles gives hit = false. normal = mesh.face_normals[i]
+// when the mesh has them, else RayHit::normal. Parallel over `threads` (0 = one per core).
+// Throws std::invalid_argument when the scene's triangle count differs from the mesh's.
 std::vector<Pick> pick(const RayScene& scene, const geom::TriangleMesh& mesh, std::span<const Ray> rays,
                        unsigned threads = 0);
 

@@ -21,20 +21,40 @@ struct RayHit {
   double t = 0;                 // origin + t·direction is the hit point
   std::uint32_t triangle = 0;
   double u = 0, v = 0;          // barycentrics: point = (1−u−v)·v0 + u·v1 + v·v2
+  // Unit face normal of the hit triangle (right-hand rule over v0, v1, v2, in double), zero for a
+  // degenerate one: the same rule as geom::compute_face_normals.
+  geom::Vec3 normal = geom::Vec3::Zero();
 };
 
 class RayScene {
  public:
+  // Copies the mesh (it need not outlive the scene). Throws std::invalid_argument for a vertex
+  // index out of range, std::runtime_error when Embree fails (device, buffers, build).
   explicit RayScene(const geom::TriangleMesh& mesh);
   ~RayScene();
   RayScene(const RayScene&) = delete;
   RayScene& operator=(const RayScene&) = delete;
 
+  // First hit with t in [t_min, t_max] (t_min < 0 counts as 0). Embree picks the triangle in
+  // single precision; t, u, v are then recomputed in double against that triangle, so the hit
+  // point lies on it to double rounding (u, v may stray outside [0, 1] by rounding at an edge).
   RayHit intersect(const Ray& ray, double t_min = 0, double t_max = std::numeric_limits<double>::infinity()) const;
   // Batch; `threads` 0 = one per core. Results in ray order.
   std::vector<RayHit> intersect(std::span<const Ray> rays, unsigned threads = 0) const;
+  // The same on the calling thread into a caller's buffer (out.size() == rays.size()): for callers
+  // that already split the work, such as pick().
+  void intersect_into(std::span<const Ray> rays, std::span<RayHit> out) const;
   // True when something lies on the open segment (t_min, t_max) of the ray.
+  // Single precision only (no refinement): a blocker within float rounding of an end counts or not.
   bool occluded(const Ray& ray, double t_min, double t_max) const;
+
+  // Box of the mesh's vertices (TriangleMesh::bbox(), computed once at construction) and its
+  // triangle count: pick() uses them instead of rescanning the mesh on every call.
+  [[nodiscard]] const geom::Aabb& bounds() const noexcept;
+  [[nodiscard]] std::size_t triangle_count() const noexcept;
+
+  // The underlying RTCScene (committed, read-only), for benchmarks against raw Embree.
+  [[nodiscard]] void* embree_scene() const noexcept;
 
  private:
   struct Impl;

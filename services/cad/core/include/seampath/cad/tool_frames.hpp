@@ -52,13 +52,19 @@ struct ControlPointFrames {
 
 enum class PathErrorCode { no_points, zero_approach, duplicate_p1, q_parallel_to_u };
 
+// Checked point by point in order (for point k: u, then q, then q ∥ u); the first failure wins.
+//   zero_approach    index k: |p2 − p1| ≤ 1e-9 mm
+//   duplicate_p1     index k + 1: the SECOND of two consecutive equal p1 (|q| ≤ 1e-9 mm)
+//   q_parallel_to_u  index k: |q − (q·x)x| < 1e-9·|q|
+//   no_points        index 0
 struct PathError {
   PathErrorCode code;
   std::size_t index;  // the offending control point
   std::string message;
 };
 
-// A single point has no q: y is then the base axis least aligned with u, orthogonalised (documented).
+// A single point has no q: y is then the base axis least aligned with u (smallest |x| component,
+// first on ties), orthogonalised; that axis is reported as its q.
 tl::expected<std::vector<ControlPointFrames>, PathError> build_path(std::span<const ControlPointInput> points,
                                                                     const PathOptions& options);
 

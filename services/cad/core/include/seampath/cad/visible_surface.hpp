@@ -2,6 +2,23 @@
 // The paper's §5 (eq. 11): only the CAD surface the scanner can see takes part in registration.
 // A depth buffer by exact per-pixel ray casting, and points sampled uniformly by area over the
 // visible surface, each kept only if the view centre(s) see it (exact ray test).
+//
+// Why this approach: a z-buffer rasteriser would make visibility depend on the pixel grid (a
+// sample near a silhouette or under a thin occluder is decided by a pixel ~1 mm wide), while
+// one Embree ray per sample decides each point exactly and costs far less than the image itself.
+// So the depth image is only an output (per-pixel rays into the RayScene's Embree scene, as
+// 4×4 packets, in parallel), and sampling is rejection sampling: candidates uniform by area over
+// the candidate triangles (a two-level CDF over areas: tiles of 1024 triangles, then triangles;
+// mt19937_64(seed); barycentrics by the sqrt trick), each kept if it is front-facing, inside the
+// frustum and depth range, and unoccluded from the centre (and the second centre): RayScene::occluded
+// on the segment, stopped 1e-6 of its length (plus Embree's float rounding) short of the point.
+// Candidate triangles are those that can hold a visible point at all: non-degenerate, facing
+// every centre (a plane faces a point or not as a whole) and not wholly outside one frustum
+// plane. That cull is exact, so it changes the cost, not the distribution.
+// Sample count: max_points, or density × visible area, where visible area = candidate area ×
+// accepted / drawn, refined after each batch; at most 50× the count's upper bound are drawn.
+// Deterministic for a seed whatever `threads` is: candidates are drawn in order on one thread,
+// only the ray tests run in parallel.
 #include <cstdint>
 #include <string>
 #include <tl/expected.hpp>
@@ -34,11 +51,22 @@ struct VisibilityOptions {
   std::size_t max_points = 20000;  // upper bound on the number of samples
   std::uint64_t seed = 1;
   bool want_depth_image = false;
+  unsigned threads = 0;            // ray-casting threads; 0 = one per core (results do not depend on it)
 };
 
+// Perspective: the first hit along each pixel-centre ray, as its z in the camera frame; +inf where
+// the ray hits nothing or its first hit lies outside [near, far] (a surface in front of near
+// still hides what lies behind it, as it does for the samples).
+// Orthographic: rays along the unit direction from an image plane perpendicular to it through
+// the bounding-box corner nearest the viewer, stretched to cover the box's projection; pixel
+// (c, r) starts at plane_origin + c·pixel_right + r·pixel_down; depth = distance from the plane.
+// (pixel_right, pixel_down, direction) is right-handed, like OpenCV's (x, y, z).
 struct DepthImage {
   int width = 0, height = 0;
   std::vector<float> depth_mm;  // row-major; +inf where no surface
+  geom::Vec3 plane_origin = geom::Vec3::Zero();  // orthographic only (zero for perspective)
+  geom::Vec3 pixel_right = geom::Vec3::Zero();
+  geom::Vec3 pixel_down = geom::Vec3::Zero();
 };
 
 struct VisibleSurface {
@@ -48,12 +76,17 @@ struct VisibleSurface {
   std::optional<DepthImage> depth;
 };
 
-enum class VisibilityErrorCode { invalid_view, nothing_visible };
+// invalid_view: fx/fy/width/height ≤ 0, near < 0 or near ≥ far, a non-unit-able pose
+// quaternion, a zero direction, anything non-finite; invalid_options: density < 0 or NaN, a
+// non-finite second centre; nothing_visible: no candidate triangle, or none of the candidates
+// drawn was visible.
+enum class VisibilityErrorCode { invalid_view, invalid_options, nothing_visible };
 struct VisibilityError {
   VisibilityErrorCode code;
   std::string message;
 };
 
+// `scene` must be built from `mesh` (whose indices RayScene has therefore checked).
 tl::expected<VisibleSurface, VisibilityError> sample_visible_surface(const RayScene& scene,
                                                                       const geom::TriangleMesh& mesh,
                                                                       const VisibilityOptions& options);

@@ -1,0 +1,126 @@
+#include "cad_codec.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "cad_problems.hpp"
+#include "seampath/geometry/json_codec.hpp"
+
+namespace seampath::cad_api {
+namespace {
+
+http::Response codec_problem(const geom::FieldError& e) { return field_problem(e.pointer, e.message); }
+
+nlohmann::json encode_tool_pose(const geom::Vec3& position, const cad::ToolFrame& f) {
+  nlohmann::json matrix = nlohmann::json::array();
+  for (int r = 0; r < 3; ++r) matrix.push_back({f.rotation(r, 0), f.rotation(r, 1), f.rotation(r, 2)});
+  constexpr double deg = 180.0 / std::numbers::pi;
+  return {{"position", geom::encode_point(position)},
+          {"quaternion", geom::encode_quaternion(f.quaternion)},
+          {"matrix", std::move(matrix)},
+          {"angles_deg", {{"theta", f.angles.theta * deg}, {"phi", f.angles.phi * deg}, {"beta", f.angles.beta * deg}}}};
+}
+
+}  // namespace
+
+tl::expected<cad::PinholeCamera, http::Response> decode_camera(const nlohmann::json& j, const std::string& base) {
+  auto pose = geom::decode_pose(j.at("pose"), base + "/pose");
+  if (!pose) return tl::make_unexpected(codec_problem(pose.error()));
+  cad::PinholeCamera camera;
+  camera.pose = *pose;
+  camera.fx = j.at("fx").get<double>();
+  camera.fy = j.at("fy").get<double>();
+  camera.cx = j.at("cx").get<double>();
+  camera.cy = j.at("cy").get<double>();
+  return camera;
+}
+
+tl::expected<std::vector<cad::Ray>, http::Response> decode_rays(const nlohmann::json& rays, const std::string& base) {
+  std::vector<cad::Ray> out;
+  out.reserve(rays.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const auto& r = rays[i];
+    const std::string at = base + "/" + std::to_string(i);
+    if (r.contains("pixel")) {
+      auto camera = decode_camera(r.at("camera"), at + "/camera");
+      if (!camera) return tl::make_unexpected(camera.error());
+      out.push_back(cad::unproject(*camera, r["pixel"][0].get<double>(), r["pixel"][1].get<double>()));
+      continue;
+    }
+    auto origin = geom::decode_point(r.at("origin"), at + "/origin");
+    if (!origin) return tl::make_unexpected(codec_problem(origin.error()));
+    auto direction = geom::decode_point(r.at("direction"), at + "/direction");
+    if (!direction) return tl::make_unexpected(codec_problem(direction.error()));
+    if (!(direction->norm() > 1e-12)) return tl::make_unexpected(field_problem(at + "/direction", "the ray direction has zero length"));
+    out.push_back({*origin, *direction});
+  }
+  return out;
+}
+
+tl::expected<cad::VisibilityOptions, http::Response> decode_visibility(const nlohmann::json& body) {
+  cad::VisibilityOptions options;
+  const auto& view = body.at("view");
+  if (view.contains("perspective")) {
+    const auto& p = view["perspective"];
+    auto camera = decode_camera(p, "/view/perspective");
+    if (!camera) return tl::make_unexpected(camera.error());
+    if (!p.contains("width") || !p.contains("height")) {
+      return tl::make_unexpected(field_problem("/view/perspective", "a perspective view needs width and height"));
+    }
+    cad::PerspectiveView v;
+    v.pose = camera->pose;
+    v.fx = camera->fx, v.fy = camera->fy, v.cx = camera->cx, v.cy = camera->cy;
+    v.width = p["width"].get<int>();
+    v.height = p["height"].get<int>();
+    v.near_mm = p.value("near_mm", v.near_mm);
+    v.far_mm = p.value("far_mm", v.far_mm);
+    options.view = v;
+  } else {
+    const auto& o = view.at("orthographic");
+    auto direction = geom::decode_point(o.at("direction"), "/view/orthographic/direction");
+    if (!direction) return tl::make_unexpected(codec_problem(direction.error()));
+    if (!(direction->norm() > 1e-12)) {
+      return tl::make_unexpected(field_problem("/view/orthographic/direction", "the view direction has zero length"));
+    }
+    cad::OrthographicView v;
+    v.direction = direction->normalized();
+    v.width = o.value("width", v.width);
+    v.height = o.value("height", v.height);
+    options.view = v;
+  }
+  if (body.contains("second_centre")) {
+    auto centre = geom::decode_point(body["second_centre"], "/second_centre");
+    if (!centre) return tl::make_unexpected(codec_problem(centre.error()));
+    options.second_centre = *centre;
+  }
+  options.density_per_mm2 = body.value("density_per_mm2", options.density_per_mm2);
+  options.max_points = body.value("max_points", options.max_points);
+  options.seed = body.value("seed", options.seed);
+  options.want_depth_image = body.value("depth_image", false);
+  return options;
+}
+
+nlohmann::json encode_pick(const cad::Pick& pick) {
+  if (!pick.hit) return {{"hit", false}};
+  return {{"hit", true},
+          {"p1", geom::encode_point(pick.p1)},
+          {"p2", geom::encode_point(pick.p2)},
+          {"triangle", pick.triangle},
+          {"barycentric", {pick.u, pick.v}},
+          {"distance", pick.distance},
+          {"normal", geom::encode_point(pick.normal)}};
+}
+
+nlohmann::json encode_control_point(std::size_t index, const cad::ControlPointInput& input,
+                                    const cad::ControlPointFrames& f) {
+  return {{"index", index},
+          {"p1", geom::encode_point(input.p1)},
+          {"p2", geom::encode_point(input.p2)},
+          {"u", geom::encode_point(f.u)},
+          {"q", geom::encode_point(f.q)},
+          {"approach", encode_tool_pose(f.approach, f.frame)},
+          {"weld", encode_tool_pose(f.weld, f.frame)},
+          {"retreat", encode_tool_pose(f.retreat, f.frame)}};
+}
+
+}  // namespace seampath::cad_api

@@ -1,0 +1,25 @@
+#pragma once
+// JSON ↔ cad core types for the cad routes (schemas have checked the shapes already; this checks
+// what a schema cannot: finiteness, unit quaternions, non-zero directions).
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <tl/expected.hpp>
+
+#include "seampath/cad/picking.hpp"
+#include "seampath/cad/tool_frames.hpp"
+#include "seampath/cad/visible_surface.hpp"
+#include "seampath/http/message.hpp"
+
+namespace seampath::cad_api {
+
+// rays: [{"origin","direction"} | {"pixel","camera"}] at JSON pointer `base` ("/rays").
+tl::expected<std::vector<cad::Ray>, http::Response> decode_rays(const nlohmann::json& rays, const std::string& base);
+tl::expected<cad::PinholeCamera, http::Response> decode_camera(const nlohmann::json& j, const std::string& base);
+tl::expected<cad::VisibilityOptions, http::Response> decode_visibility(const nlohmann::json& body);
+
+nlohmann::json encode_pick(const cad::Pick& pick);
+nlohmann::json encode_control_point(std::size_t index, const cad::ControlPointInput& input,
+                                    const cad::ControlPointFrames& frames);
+
+}  // namespace seampath::cad_api

@@ -1,0 +1,45 @@
+#include "cad_problems.hpp"
+
+#include "seampath/http/problem.hpp"
+
+namespace seampath::cad_api {
+
+http::Response problem_for(const cad::LoadError& e) {
+  using C = cad::LoadErrorCode;
+  switch (e.code) {
+    case C::empty_input: return http::problem_response(400, "The mesh is empty: " + e.message);
+    case C::unsupported_format: return http::problem_response(415, e.message);
+    case C::too_many_triangles: return http::problem_response(413, e.message);
+    case C::parse_error:
+    case C::no_triangles:
+    case C::non_finite: break;
+  }
+  http::Problem p;
+  p.status = 422;
+  p.type = "urn:seampath:problem:invalid-mesh";
+  p.detail = e.message;
+  return http::problem_response(p);
+}
+
+http::Response problem_for(const cad::PathError& e, std::string_view list) {
+  std::string pointer(list);
+  pointer += '/';
+  pointer += std::to_string(e.index);
+  return field_problem(std::move(pointer), e.message);
+}
+
+http::Response problem_for(const cad::VisibilityError& e) {
+  if (e.code == cad::VisibilityErrorCode::invalid_view) return field_problem("/view", e.message);
+  return http::problem_response(422, e.message);
+}
+
+http::Response field_problem(std::string pointer, std::string message) {
+  http::Problem p;
+  p.status = 422;
+  p.type = "urn:seampath:problem:validation";
+  p.detail = message + " (at '" + pointer + "')";
+  p.errors.push_back({std::move(pointer), std::move(message)});
+  return http::problem_response(p);
+}
+
+}  // namespace seampath::cad_api

@@ -1,0 +1,19 @@
+#pragma once
+// The one place where cad core errors become HTTP problems.
+#include <string_view>
+
+#include "seampath/cad/mesh_loading.hpp"
+#include "seampath/cad/tool_frames.hpp"
+#include "seampath/cad/visible_surface.hpp"
+#include "seampath/http/message.hpp"
+
+namespace seampath::cad_api {
+
+http::Response problem_for(const cad::LoadError& e);
+// `list` is the request array the index refers to ("/rays" or "/points").
+http::Response problem_for(const cad::PathError& e, std::string_view list);
+http::Response problem_for(const cad::VisibilityError& e);
+// A 422 for one field, e.g. a zero-length ray direction.
+http::Response field_problem(std::string pointer, std::string message);
+
+}  // namespace seampath::cad_api

@@ -1,0 +1,76 @@
+#include "mesh_cache.hpp"
+
+#include "cad_problems.hpp"
+#include "seampath/artifacts/error_status.hpp"
+
+namespace seampath::cad_api {
+
+std::string MeshKey::id() const {
+  std::string out = artifact.hex();
+  out += '-';
+  out += cad::to_string(units);
+  if (!format.empty()) {
+    out += '-';
+    out += format;
+  }
+  return out;
+}
+
+std::optional<MeshKey> parse_mesh_id(std::string_view id) {
+  if (id.size() < 66 || id[64] != '-') return std::nullopt;
+  auto artifact = artifacts::ArtifactId::from_hex(id.substr(0, 64));
+  if (!artifact) return std::nullopt;
+  std::string_view rest = id.substr(65);
+  const std::size_t dash = rest.find('-');
+  auto units = cad::parse_units(rest.substr(0, dash));
+  if (!units) return std::nullopt;
+  MeshKey key{*artifact, *units, {}};
+  if (dash != std::string_view::npos) {
+    key.format = std::string(rest.substr(dash + 1));
+    static constexpr std::string_view formats[] = {"stl", "obj", "ply", "gltf", "glb", "off", "3mf"};
+    if (std::find(std::begin(formats), std::end(formats), key.format) == std::end(formats)) return std::nullopt;
+  }
+  return key;
+}
+
+MeshCache::MeshCache(artifacts::ArtifactClient& artifacts, const CadLimits& limits)
+    : artifacts_(artifacts), limits_(limits), cache_(limits.cache_bytes, limits.cache_entries) {}
+
+tl::expected<std::shared_ptr<const CachedMesh>, http::Response> MeshCache::build(const MeshKey& key,
+                                                                                 std::string_view bytes) const {
+  cad::LoadOptions options{key.format, key.units, limits_.max_triangles};
+  auto loaded = cad::load_mesh(bytes, options);
+  if (!loaded) return tl::make_unexpected(problem_for(loaded.error()));
+  auto mesh = std::make_shared<CachedMesh>(CachedMesh{key, std::move(*loaded), nullptr});
+  mesh->scene = std::make_unique<cad::RayScene>(mesh->loaded.mesh);
+  return std::shared_ptr<const CachedMesh>(std::move(mesh));
+}
+
+namespace {
+// Vertices, indices, normals and Embree's BVH: about 150 bytes per triangle.
+std::size_t cost_of(const CachedMesh& m) { return 150 * m.loaded.mesh.triangles.size() + 1024; }
+}  // namespace
+
+tl::expected<std::shared_ptr<const CachedMesh>, http::Response> MeshCache::put(const MeshKey& key,
+                                                                               std::string_view bytes) {
+  return cache_.get_or_load(key.id(), [&]() -> tl::expected<std::pair<std::shared_ptr<const CachedMesh>, std::size_t>, http::Response> {
+    auto mesh = build(key, bytes);
+    if (!mesh) return tl::make_unexpected(mesh.error());
+    return std::make_pair(*mesh, cost_of(**mesh));
+  });
+}
+
+tl::expected<std::shared_ptr<const CachedMesh>, http::Response> MeshCache::get(const MeshKey& key) {
+  return cache_.get_or_load(key.id(), [&]() -> tl::expected<std::pair<std::shared_ptr<const CachedMesh>, std::size_t>, http::Response> {
+    auto blob = artifacts_.get(key.artifact);
+    if (!blob) return tl::make_unexpected(artifacts::problem_for(blob.error()));
+    if (blob->bytes.size() > limits_.max_mesh_bytes) {
+      return tl::make_unexpected(artifacts::problem_for({artifacts::ErrorCode::too_large, "the mesh artifact exceeds --max-mesh-bytes"}));
+    }
+    auto mesh = build(key, blob->bytes);
+    if (!mesh) return tl::make_unexpected(mesh.error());
+    return std::make_pair(*mesh, cost_of(**mesh));
+  });
+}
+
+}  // namespace seampath::cad_api

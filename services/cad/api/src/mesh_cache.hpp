@@ -1,0 +1,48 @@
+#pragma once
+// Loaded meshes with their Embree scene, by mesh id, in a bounded LRU cache; a miss loads the
+// artifact again (the mesh id names the artifact and the load options).
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <tl/expected.hpp>
+
+#include "seampath/artifacts/artifact_client.hpp"
+#include "seampath/artifacts/lru_cache.hpp"
+#include "seampath/cad/mesh_loading.hpp"
+#include "seampath/cad/ray_scene.hpp"
+#include "seampath/cad_api/routes.hpp"
+#include "seampath/http/message.hpp"
+
+namespace seampath::cad_api {
+
+struct MeshKey {
+  artifacts::ArtifactId artifact;
+  cad::Units units = cad::Units::mm;
+  std::string format;  // empty: detected
+  std::string id() const;  // "<artifact hex>-<units>[-<format>]"
+};
+std::optional<MeshKey> parse_mesh_id(std::string_view id);
+
+struct CachedMesh {
+  MeshKey key;
+  cad::LoadedMesh loaded;
+  std::unique_ptr<cad::RayScene> scene;
+};
+
+class MeshCache {
+ public:
+  MeshCache(artifacts::ArtifactClient& artifacts, const CadLimits& limits);
+  // Errors come back as the problem response to send.
+  tl::expected<std::shared_ptr<const CachedMesh>, http::Response> get(const MeshKey& key);
+  // Loads bytes the caller already has (the raw-body upload), caching under the key.
+  tl::expected<std::shared_ptr<const CachedMesh>, http::Response> put(const MeshKey& key, std::string_view bytes);
+
+ private:
+  tl::expected<std::shared_ptr<const CachedMesh>, http::Response> build(const MeshKey& key, std::string_view bytes) const;
+  artifacts::ArtifactClient& artifacts_;
+  CadLimits limits_;
+  artifacts::LruCache<std::string, CachedMesh> cache_;
+};
+
+}  // namespace seampath::cad_api

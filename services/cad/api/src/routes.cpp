@@ -1,0 +1,220 @@
+#include "seampath/cad_api/routes.hpp"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "cad_codec.hpp"
+#include "cad_problems.hpp"
+#include "mesh_cache.hpp"
+#include "seampath/artifacts/error_status.hpp"
+#include "seampath/geometry/json_codec.hpp"
+#include "seampath/geometry/ply.hpp"
+#include "seampath/http/problem.hpp"
+#include "seampath/service/json_request.hpp"
+
+namespace seampath::cad_api {
+
+class CadService {
+ public:
+  CadService(artifacts::ArtifactClient& artifacts, const CadLimits& limits)
+      : artifacts_(artifacts), cache_(artifacts, limits) {}
+
+  http::Response load(http::Request& req);
+  http::Response summary(http::Request& req);
+  http::Response pick(http::Request& req);
+  http::Response path(http::Request& req);
+  http::Response visible(http::Request& req);
+
+ private:
+  tl::expected<std::shared_ptr<const CachedMesh>, http::Response> mesh_of(const http::Request& req);
+  tl::expected<MeshKey, http::Response> key_from_raw(const http::Request& req, std::string_view media_type);
+  artifacts::ArtifactClient& artifacts_;
+  MeshCache cache_;
+};
+
+namespace {
+
+nlohmann::json encode_summary(const CachedMesh& m) {
+  const auto& r = m.loaded.report;
+  nlohmann::json out = {{"mesh_id", m.key.id()},
+                        {"artifact", m.key.artifact.str()},
+                        {"units", cad::to_string(m.key.units)},
+                        {"vertices", r.vertices},
+                        {"triangles", r.triangles},
+                        {"bbox", geom::encode_aabb(m.loaded.mesh.bbox())},
+                        {"dropped_triangles", r.dropped_triangles},
+                        {"boundary_edges", r.boundary_edges},
+                        {"non_manifold_edges", r.non_manifold_edges},
+                        {"warnings", r.warnings}};
+  if (!m.key.format.empty()) out["format"] = m.key.format;
+  return out;
+}
+
+http::Response created(const CachedMesh& m) {
+  http::Response res = service::json_ok(201, encode_summary(m));
+  res.headers.set("location", "/v1/meshes/" + m.key.id());
+  return res;
+}
+
+// 16-bit grey PNG, depth in 0.1 mm (0 = no surface), for the HMI.
+std::string depth_png(const cad::DepthImage& depth) {
+  cv::Mat image(depth.height, depth.width, CV_16UC1);
+  for (int r = 0; r < depth.height; ++r) {
+    for (int c = 0; c < depth.width; ++c) {
+      const float d = depth.depth_mm[static_cast<std::size_t>(r) * depth.width + c];
+      image.at<std::uint16_t>(r, c) = std::isfinite(d) ? static_cast<std::uint16_t>(std::clamp(d * 10.0f, 1.0f, 65535.0f)) : 0;
+    }
+  }
+  std::vector<unsigned char> png;
+  cv::imencode(".png", image, png);
+  return std::string(png.begin(), png.end());
+}
+
+}  // namespace
+
+tl::expected<MeshKey, http::Response> CadService::key_from_raw(const http::Request& req, std::string_view media_type) {
+  MeshKey key{*artifacts::ArtifactId::from_hex(std::string(64, '0')), cad::Units::mm, {}};
+  if (auto units = req.query_param("units")) {
+    auto parsed = cad::parse_units(*units);
+    if (!parsed) return tl::make_unexpected(http::problem_response(400, "Query parameter units must be mm, m or in."));
+    key.units = *parsed;
+  }
+  std::string format = req.query_param("format") ? std::string(*req.query_param("format"))
+                                                 : cad::format_from_media_type(media_type);
+  if (!format.empty() && !parse_mesh_id(std::string(64, '0') + "-mm-" + format)) {
+    return tl::make_unexpected(http::problem_response(415, "Unsupported mesh format '" + format + "'."));
+  }
+  key.format = std::move(format);
+  return key;
+}
+
+http::Response CadService::load(http::Request& req) {
+  const std::string media_type(req.headers.get("content-type").value_or("application/octet-stream"));
+  if (service::is_json_media_type(media_type)) {
+    auto body = service::parse_json_request(req, "cad-mesh-request.schema.json");
+    if (!body) return body.error();
+    MeshKey key{*artifacts::ArtifactId::parse((*body)["artifact"].get<std::string>()),
+                *cad::parse_units(body->value("units", "mm")), body->value("format", "")};
+    auto mesh = cache_.get(key);
+    return mesh ? created(**mesh) : mesh.error();
+  }
+  if (req.body.empty()) return http::problem_response(400, "The request body is empty; send a mesh file or JSON {\"artifact\": id}.");
+  auto key = key_from_raw(req, media_type);
+  if (!key) return key.error();
+  auto stored = artifacts_.put(req.body, media_type);
+  if (!stored) return artifacts::problem_for(stored.error());
+  key->artifact = stored->id;
+  auto mesh = cache_.put(*key, req.body);
+  return mesh ? created(**mesh) : mesh.error();
+}
+
+tl::expected<std::shared_ptr<const CachedMesh>, http::Response> CadService::mesh_of(const http::Request& req) {
+  auto key = parse_mesh_id(req.param("mesh_id"));
+  if (!key) return tl::make_unexpected(http::problem_response(404, "No mesh " + std::string(req.param("mesh_id")) + "."));
+  auto mesh = cache_.get(*key);
+  // An id that is well formed but whose artifact does not exist is an unknown mesh too.
+  if (!mesh && mesh.error().status == 404) {
+    return tl::make_unexpected(http::problem_response(404, "No mesh " + key->id() + ": its artifact is not in the store."));
+  }
+  return mesh;
+}
+
+http::Response CadService::summary(http::Request& req) {
+  auto mesh = mesh_of(req);
+  return mesh ? service::json_ok(200, encode_summary(**mesh)) : mesh.error();
+}
+
+http::Response CadService::pick(http::Request& req) {
+  auto body = service::parse_json_request(req, "cad-pick-request.schema.json");
+  if (!body) return body.error();
+  auto mesh = mesh_of(req);
+  if (!mesh) return mesh.error();
+  auto rays = decode_rays((*body)["rays"], "/rays");
+  if (!rays) return rays.error();
+  const auto picks = cad::pick(*(*mesh)->scene, (*mesh)->loaded.mesh, *rays);
+  nlohmann::json hits = nlohmann::json::array();
+  for (const auto& p : picks) hits.push_back(encode_pick(p));
+  return service::json_ok(200, {{"hits", std::move(hits)}});
+}
+
+http::Response CadService::path(http::Request& req) {
+  auto body = service::parse_json_request(req, "cad-path-request.schema.json");
+  if (!body) return body.error();
+  auto mesh = mesh_of(req);
+  if (!mesh) return mesh.error();
+  std::vector<cad::ControlPointInput> points;
+  const std::string list = body->contains("rays") ? "/rays" : "/points";
+  if (body->contains("rays")) {
+    auto rays = decode_rays((*body)["rays"], "/rays");
+    if (!rays) return rays.error();
+    const auto picks = cad::pick(*(*mesh)->scene, (*mesh)->loaded.mesh, *rays);
+    for (std::size_t i = 0; i < picks.size(); ++i) {
+      if (!picks[i].hit) return field_problem("/rays/" + std::to_string(i), "the ray misses the mesh");
+      points.push_back({picks[i].p1, picks[i].p2});
+    }
+  } else {
+    for (std::size_t i = 0; i < (*body)["points"].size(); ++i) {
+      const auto& pt = (*body)["points"][i];
+      const std::string at = "/points/" + std::to_string(i);
+      auto p1 = geom::decode_point(pt["p1"], at + "/p1");
+      auto p2 = geom::decode_point(pt["p2"], at + "/p2");
+      if (!p1) return field_problem(p1.error().pointer, p1.error().message);
+      if (!p2) return field_problem(p2.error().pointer, p2.error().message);
+      points.push_back({*p1, *p2});
+    }
+  }
+  cad::PathOptions options;
+  if (body->contains("approach")) {
+    const auto& a = (*body)["approach"];
+    if (a.value("mode", "bbox") == "offset") options.approach = cad::ApproachMode::offset;
+    options.offset_mm = a.value("offset_mm", options.offset_mm);
+  }
+  auto frames = cad::build_path(points, options);
+  if (!frames) return problem_for(frames.error(), list);
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t i = 0; i < frames->size(); ++i) out.push_back(encode_control_point(i, points[i], (*frames)[i]));
+  return service::json_ok(200, {{"approach_mode", options.approach == cad::ApproachMode::offset ? "offset" : "bbox"},
+                                {"control_points", std::move(out)}});
+}
+
+http::Response CadService::visible(http::Request& req) {
+  auto body = service::parse_json_request(req, "cad-visible-request.schema.json");
+  if (!body) return body.error();
+  auto mesh = mesh_of(req);
+  if (!mesh) return mesh.error();
+  auto options = decode_visibility(*body);
+  if (!options) return options.error();
+  auto surface = cad::sample_visible_surface(*(*mesh)->scene, (*mesh)->loaded.mesh, *options);
+  if (!surface) return problem_for(surface.error());
+  auto cloud = artifacts_.put(geom::encode_ply(surface->samples), "application/x-ply");
+  if (!cloud) return artifacts::problem_for(cloud.error());
+  nlohmann::json out = {{"cloud", cloud->id.str()},
+                        {"count", surface->samples.points.size()},
+                        {"visible_area_mm2", surface->visible_area_mm2}};
+  if (surface->depth) {
+    auto png = artifacts_.put(depth_png(*surface->depth), "image/png");
+    if (!png) return artifacts::problem_for(png.error());
+    out["depth_image"] = png->id.str();
+  }
+  return service::json_ok(200, out);
+}
+
+std::shared_ptr<CadService> add_cad_routes(http::Router& router, artifacts::ArtifactClient& artifacts,
+                                           const CadLimits& limits) {
+  auto service = std::make_shared<CadService>(artifacts, limits);
+  auto bind = [service](http::Response (CadService::*fn)(http::Request&)) {
+    return [service, fn](http::Request& req) { return ((*service).*fn)(req); };
+  };
+  http::RouteOptions upload;
+  upload.max_body_bytes = limits.max_mesh_bytes;
+  router.add(http::Method::post, "/v1/meshes", bind(&CadService::load), upload);
+  router.add(http::Method::get, "/v1/meshes/{mesh_id}", bind(&CadService::summary));
+  http::RouteOptions queries;
+  queries.max_body_bytes = 64u << 20;  // 100,000 rays as JSON fit in ~15 MB
+  router.add(http::Method::post, "/v1/meshes/{mesh_id}/pick", bind(&CadService::pick), queries);
+  router.add(http::Method::post, "/v1/meshes/{mesh_id}/path", bind(&CadService::path), queries);
+  router.add(http::Method::post, "/v1/meshes/{mesh_id}/visible", bind(&CadService::visible), queries);
+  return service;
+}
+
+}  // namespace seampath::cad_api

@@ -1,0 +1,44 @@
+#pragma once
+// Private: a perspective or orthographic view resolved once into one camera-like form, shared by
+// the candidate cull (visible_area.cpp), the depth pass (visible_depth.cpp) and the per-sample
+// test (visible_surface.cpp).
+#include <cstdint>
+
+#include <tl/expected.hpp>
+
+#include "seampath/cad/ray_scene.hpp"
+#include "seampath/cad/visible_surface.hpp"
+
+namespace seampath::cad::detail {
+
+struct ViewGeometry {
+  bool perspective = true;
+  // Perspective: the camera centre; orthographic: the point where the image plane meets the
+  // line through the bounding-box corner nearest the viewer.
+  geom::Vec3 origin = geom::Vec3::Zero();
+  // Columns: x right, y down, z forward (orthographic: pixel_right, pixel_down, direction; unit).
+  Eigen::Matrix3d R_base_cam = Eigen::Matrix3d::Identity();
+  int width = 0, height = 0;
+  double fx = 0, fy = 0, cx = 0, cy = 0, near_mm = 0, far_mm = 0;  // perspective
+  double step_c = 0, step_r = 0;  // orthographic: pixel spacing (mm) along right and down
+  double c0 = 0, r0 = 0;          // orthographic: camera-frame (x, y) of pixel (0, 0)
+  // Embree intersects in float: coordinates are rounded to about 6e-8 of this (mm).
+  double float_scale_mm = 0;
+  double diagonal_mm = 0;
+
+  [[nodiscard]] geom::Vec3 direction() const { return R_base_cam.col(2); }
+};
+
+// Validates the view (invalid_view) and fits an orthographic image plane to the box.
+tl::expected<ViewGeometry, VisibilityError> resolve_view(const VisibilityOptions& options, const geom::Aabb& box);
+
+// True when p lies inside the frustum and depth range (always true for orthographic).
+bool in_view(const ViewGeometry& view, const geom::Vec3& p);
+// One bit per frustum plane (near, far, 4 sides) that p lies outside of; 0 for orthographic.
+std::uint8_t frustum_outcode(const ViewGeometry& view, const geom::Vec3& p);
+
+// visible_depth.cpp; `scene` built from `mesh`.
+DepthImage render_depth(const RayScene& scene, const geom::TriangleMesh& mesh, const ViewGeometry& view,
+                        unsigned threads);
+
+}  // namespace seampath::cad::detail

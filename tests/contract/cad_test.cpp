@@ -1,0 +1,201 @@
+// Contract of the cad service (issue 3): every route, its error cases, responses against proto-json,
+// geometry checked against values computed by hand for boxes.
+#include <cstring>
+#include <filesystem>
+
+#include "service_test.hpp"
+#include "seampath/artifacts/artifact_client.hpp"
+#include "seampath/artifacts/sha256.hpp"
+
+namespace seampath::contract {
+namespace {
+
+// ASCII STL of the axis-aligned box [lo, hi] as 12 triangles (outward normals, CCW).
+std::string box_facets(std::array<double, 3> lo, std::array<double, 3> hi) {
+  const double x0 = lo[0], y0 = lo[1], z0 = lo[2], x1 = hi[0], y1 = hi[1], z1 = hi[2];
+  const double v[8][3] = {{x0, y0, z0}, {x1, y0, z0}, {x1, y1, z0}, {x0, y1, z0},
+                          {x0, y0, z1}, {x1, y0, z1}, {x1, y1, z1}, {x0, y1, z1}};
+  const int f[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                        {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+  std::string out;
+  for (const auto& t : f) {
+    out += " facet normal 0 0 0\n  outer loop\n";
+    for (int k : t) out += "   vertex " + std::to_string(v[k][0]) + " " + std::to_string(v[k][1]) + " " + std::to_string(v[k][2]) + "\n";
+    out += "  endloop\n endfacet\n";
+  }
+  return out;
+}
+std::string stl(const std::string& facets) { return "solid box\n" + facets + "endsolid box\n"; }
+const std::string kCube = stl(box_facets({0, 0, 0}, {10, 10, 10}));
+// The cube with a 1×1×20 tower at its corner: the bounding box top (z = 20) lies above the cube's top.
+const std::string kCubeTower = stl(box_facets({0, 0, 0}, {10, 10, 10}) + box_facets({0, 0, 10}, {1, 1, 20}));
+
+void expect_point(const nlohmann::json& j, double x, double y, double z, double tol = 1e-9) {
+  ASSERT_TRUE(j.is_array() && j.size() == 3) << j;
+  EXPECT_NEAR(j[0].get<double>(), x, tol);
+  EXPECT_NEAR(j[1].get<double>(), y, tol);
+  EXPECT_NEAR(j[2].get<double>(), z, tol);
+}
+
+nlohmann::json ray(std::array<double, 3> o, std::array<double, 3> d) { return {{"origin", o}, {"direction", d}}; }
+
+class CadContract : public ServiceTest {
+ protected:
+  CadContract() : ServiceTest("cad", "--artifacts-dir", {}) {}
+  std::string load(const std::string& mesh, const std::string& query = "") {
+    auto r = post("/v1/meshes" + query, mesh, "model/stl");
+    EXPECT_EQ(r.status, 201u) << r.body;
+    return nlohmann::json::parse(r.body, nullptr, false).value("mesh_id", "");
+  }
+};
+
+TEST_F(CadContract, LoadsAnStlSoupIntoAWeldedMeshInMillimetres) {
+  auto r = post("/v1/meshes", kCube, "model/stl");
+  ASSERT_EQ(r.status, 201u) << r.body;
+  EXPECT_TRUE(matches_schema(r.body, "cad-mesh-summary.schema.json"));
+  auto s = nlohmann::json::parse(r.body);
+  EXPECT_EQ(s["mesh_id"], artifacts::sha256_hex(kCube) + "-mm-stl");
+  EXPECT_EQ(s["artifact"], "sha256:" + artifacts::sha256_hex(kCube));
+  EXPECT_EQ(s["vertices"], 8);
+  EXPECT_EQ(s["triangles"], 12);
+  EXPECT_EQ(s["boundary_edges"], 0);
+  expect_point(s["bbox"]["min"], 0, 0, 0);
+  expect_point(s["bbox"]["max"], 10, 10, 10);
+  EXPECT_EQ(r.headers.get("location"), "/v1/meshes/" + s["mesh_id"].get<std::string>());
+
+  auto metres = nlohmann::json::parse(post("/v1/meshes?units=m", kCube, "model/stl").body);
+  EXPECT_EQ(metres["mesh_id"], artifacts::sha256_hex(kCube) + "-m-stl");  // other units, other mesh
+  expect_point(metres["bbox"]["max"], 10000, 10000, 10000);
+}
+
+TEST_F(CadContract, LoadsAStoredArtifactByJsonAndSummarisesById) {
+  load(kCube);  // stores the artifact
+  const std::string artifact = "sha256:" + artifacts::sha256_hex(kCube);
+  auto r = post("/v1/meshes", nlohmann::json{{"artifact", artifact}, {"units", "in"}, {"format", "stl"}}.dump());
+  ASSERT_EQ(r.status, 201u) << r.body;
+  const std::string id = nlohmann::json::parse(r.body)["mesh_id"];
+  EXPECT_EQ(id, artifacts::sha256_hex(kCube) + "-in-stl");
+  auto g = client_for(*service_).request(http::Method::get, "/v1/meshes/" + id);
+  ASSERT_TRUE(g);
+  EXPECT_EQ(g->status, 200u);
+  EXPECT_TRUE(matches_schema(g->body, "cad-mesh-summary.schema.json"));
+  expect_point(nlohmann::json::parse(g->body)["bbox"]["max"], 254, 254, 254);
+}
+
+TEST_F(CadContract, PickGivesBoxEntryAndExactHit) {
+  const std::string id = load(kCubeTower);
+  nlohmann::json camera = {{"pose", {{"position", {5, 5, 100}}, {"quaternion", {0, 1, 0, 0}}}},  // z down
+                           {"fx", 500}, {"fy", 500}, {"cx", 320}, {"cy", 240}};
+  nlohmann::json body = {{"rays", {ray({5, 5, 100}, {0, 0, -1}), ray({50, 50, 100}, {0, 0, -1}),
+                                   {{"pixel", {320, 240}}, {"camera", camera}}, ray({-30, 5, 5}, {2, 0, 0})}}};
+  auto r = post("/v1/meshes/" + id + "/pick", body.dump());
+  ASSERT_EQ(r.status, 200u) << r.body;
+  EXPECT_TRUE(matches_schema(r.body, "cad-pick-response.schema.json"));
+  auto hits = nlohmann::json::parse(r.body)["hits"];
+  ASSERT_EQ(hits.size(), 4u);
+  EXPECT_EQ(hits[0]["hit"], true);
+  expect_point(hits[0]["p1"], 5, 5, 20);  // enters the bounding box at its top, z = 20
+  expect_point(hits[0]["p2"], 5, 5, 10);  // hits the cube's top face
+  expect_point(hits[0]["normal"], 0, 0, 1);
+  EXPECT_NEAR(hits[0]["distance"].get<double>(), 90, 1e-9);
+  EXPECT_EQ(hits[1], nlohmann::json({{"hit", false}}));
+  expect_point(hits[2]["p2"], 5, 5, 10, 1e-6);  // the principal point looks straight down
+  expect_point(hits[3]["p1"], 0, 5, 5);         // from the side, a non-unit direction
+  expect_point(hits[3]["p2"], 0, 5, 5);
+  expect_point(hits[3]["normal"], -1, 0, 0);
+}
+
+TEST_F(CadContract, PickRejectsZeroDirectionsAndNonUnitQuaternions) {
+  const std::string id = load(kCube);
+  auto zero = post("/v1/meshes/" + id + "/pick", nlohmann::json{{"rays", {ray({0, 0, 5}, {0, 0, 0})}}}.dump());
+  ASSERT_TRUE(is_problem(zero, 422));
+  EXPECT_EQ(nlohmann::json::parse(zero.body)["errors"][0]["pointer"], "/rays/0/direction");
+  nlohmann::json camera = {{"pose", {{"position", {0, 0, 0}}, {"quaternion", {0.5, 0, 0, 0}}}},
+                           {"fx", 1}, {"fy", 1}, {"cx", 0}, {"cy", 0}};
+  auto quat = post("/v1/meshes/" + id + "/pick", nlohmann::json{{"rays", {{{"pixel", {0, 0}}, {"camera", camera}}}}}.dump());
+  ASSERT_TRUE(is_problem(quat, 422));
+  EXPECT_EQ(nlohmann::json::parse(quat.body)["errors"][0]["pointer"], "/rays/0/camera/pose/quaternion");
+  EXPECT_TRUE(is_problem(post("/v1/meshes/" + id + "/pick", R"({"rays": []})"), 422));
+  EXPECT_TRUE(is_problem(post("/v1/meshes/" + id + "/pick", R"({"rays": [)"), 400));
+  EXPECT_TRUE(is_problem(post("/v1/meshes/" + id + "/pick", R"({"rays": []})", "text/plain"), 415));
+}
+
+TEST_F(CadContract, PathFramesFollowTheMethod) {
+  const std::string id = load(kCube);
+  nlohmann::json body = {{"points", {{{"p1", {2, 5, 30}}, {"p2", {2, 5, 10}}}, {{"p1", {8, 5, 30}}, {"p2", {8, 5, 10}}}}}};
+  auto r = post("/v1/meshes/" + id + "/path", body.dump());
+  ASSERT_EQ(r.status, 200u) << r.body;
+  EXPECT_TRUE(matches_schema(r.body, "cad-path-response.schema.json"));
+  auto cps = nlohmann::json::parse(r.body)["control_points"];
+  ASSERT_EQ(cps.size(), 2u);
+  // u = (0,0,−20) → x = (0,0,−1); q = (6,0,0) → y = (1,0,0); z = x × y = (0,−1,0). Matrix rows:
+  const nlohmann::json expected = {{0, 1, 0}, {0, 0, -1}, {-1, 0, 0}};
+  for (const auto& cp : cps) {
+    for (int rr = 0; rr < 3; ++rr) {
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(cp["weld"]["matrix"][rr][c].get<double>(), expected[rr][c].get<double>(), 1e-12);
+    }
+  }
+  expect_point(cps[0]["approach"]["position"], 2, 5, 30);
+  expect_point(cps[0]["weld"]["position"], 2, 5, 10);
+  expect_point(cps[1]["q"], 6, 0, 0);  // the last point reuses the previous q
+
+  auto dup = post("/v1/meshes/" + id + "/path",
+                  nlohmann::json{{"points", {{{"p1", {2, 5, 30}}, {"p2", {2, 5, 10}}}, {{"p1", {2, 5, 30}}, {"p2", {3, 5, 10}}}}}}.dump());
+  ASSERT_TRUE(is_problem(dup, 422));
+  EXPECT_EQ(nlohmann::json::parse(dup.body)["errors"][0]["pointer"], "/points/1");
+  auto miss = post("/v1/meshes/" + id + "/path", nlohmann::json{{"rays", {ray({5, 5, 50}, {0, 0, -1}), ray({50, 5, 50}, {0, 0, -1})}}}.dump());
+  ASSERT_TRUE(is_problem(miss, 422));
+  EXPECT_EQ(nlohmann::json::parse(miss.body)["errors"][0]["pointer"], "/rays/1");
+}
+
+TEST_F(CadContract, VisibleSurfaceSeenFromAboveIsTheTopFace) {
+  const std::string id = load(kCube);
+  nlohmann::json body = {{"view", {{"orthographic", {{"direction", {0, 0, -1}}, {"width", 64}, {"height", 64}}}}},
+                         {"max_points", 500}, {"seed", 7}, {"depth_image", true}};
+  auto r = post("/v1/meshes/" + id + "/visible", body.dump());
+  ASSERT_EQ(r.status, 200u) << r.body;
+  EXPECT_TRUE(matches_schema(r.body, "cad-visible-response.schema.json"));
+  auto out = nlohmann::json::parse(r.body);
+  EXPECT_EQ(out["count"], 500);
+  EXPECT_NEAR(out["visible_area_mm2"].get<double>(), 100, 10);
+  auto store = artifacts::open_artifacts_dir(dir_);
+  ASSERT_TRUE(store);
+  auto ply = (*store)->get(*artifacts::ArtifactId::parse(out["cloud"].get<std::string>()));
+  ASSERT_TRUE(ply);
+  const std::size_t header = ply->bytes.find("end_header\n");
+  ASSERT_NE(header, std::string::npos);
+  ASSERT_EQ(ply->bytes.size() - header - 11, 500u * 6 * sizeof(float));
+  for (std::size_t i = 0; i < 500; ++i) {
+    float v[6];
+    std::memcpy(v, ply->bytes.data() + header + 11 + i * sizeof v, sizeof v);
+    EXPECT_NEAR(v[2], 10.0f, 1e-4);  // on the top face
+    EXPECT_NEAR(v[5], 1.0f, 1e-6);   // normal +z
+  }
+  auto png = (*store)->get(*artifacts::ArtifactId::parse(out["depth_image"].get<std::string>()));
+  ASSERT_TRUE(png);
+  EXPECT_EQ(png->bytes.substr(1, 3), "PNG");
+}
+
+TEST_F(CadContract, BadMeshesAndUnknownIdsAreProblems) {
+  EXPECT_TRUE(is_problem(post("/v1/meshes", "", "model/stl"), 400));
+  EXPECT_TRUE(is_problem(post("/v1/meshes", "solid x\n facet normal 0 0 0\n  outer loop\n   vertex 0 0", "model/stl"), 422));
+  EXPECT_TRUE(is_problem(post("/v1/meshes", std::string(200, '\x07'), "model/stl"), 422));
+  EXPECT_TRUE(is_problem(post("/v1/meshes?units=furlong", kCube, "model/stl"), 400));
+  EXPECT_TRUE(is_problem(post("/v1/meshes", R"({"artifact": "sha256:nothex"})"), 422));
+  auto unknown = client_for(*service_).request(http::Method::get, "/v1/meshes/" + std::string(64, 'a') + "-mm");
+  ASSERT_TRUE(unknown);
+  EXPECT_TRUE(is_problem(*unknown, 404));
+  auto garbage_id = client_for(*service_).request(http::Method::get, "/v1/meshes/not-a-mesh");
+  ASSERT_TRUE(garbage_id);
+  EXPECT_TRUE(is_problem(*garbage_id, 404));
+  EXPECT_TRUE(is_problem(post("/v1/meshes/" + std::string(64, 'a') + "-mm/pick", nlohmann::json{{"rays", {ray({0, 0, 1}, {0, 0, -1})}}}.dump()), 404));
+}
+
+TEST_F(CadContract, MeshOverTheTriangleLimitIs413) {
+  start({"--max-triangles", "12"});
+  EXPECT_EQ(post("/v1/meshes", kCube, "model/stl").status, 201u);
+  EXPECT_TRUE(is_problem(post("/v1/meshes", kCubeTower, "model/stl"), 413));
+}
+
+}  // namespace
+}  // namespace seampath::contract
