@@ -6,7 +6,7 @@ set -euo pipefail
 
 PACKAGES=(
   # toolchain
-  build-essential cmake ninja-build ccache pkg-config git ca-certificates curl
+  build-essential cmake ninja-build ccache pkg-config git ca-certificates curl jq
   # libraries of DESIGN.md section 7
   libeigen3-dev libpcl-dev libopencv-dev libassimp-dev
   libboost-dev libboost-system-dev libboost-program-options-dev

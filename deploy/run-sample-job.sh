@@ -10,7 +10,9 @@
 #
 # The sample job, for now: upload the tee-joint CAD mesh of the shared test data
 # (../shared/data/weld_tee/8in10in_tee_01.ply) to the orchestrator's artifact store, fetch it
-# back, and check that the returned id is the sha256 of the bytes and the bytes round-trip.
+# back, check that the returned id is the sha256 of the bytes; then the CAD steps: load it in
+# the cad service (metres → mm), pick two weld points, build their tool frames, and sample the
+# surface visible from above.
 # The welding pipeline (POST /v1/jobs) joins here once the services implement it.
 set -euo pipefail
 
@@ -133,6 +135,30 @@ cmp -s "$sample" "$fetched" || fail "fetched bytes differ from $sample"
 content_type="$(sed -n -E 's/^[Cc]ontent-[Tt]ype:[[:space:]]*([^[:space:]]+).*/\1/p' "$run_dir/fetched.headers" | tail -n1)"
 [[ $content_type == "$sample_type" ]] || fail "GET answered Content-Type '$content_type', expected $sample_type"
 
+step "sample job: the CAD steps of the method on $(basename "$sample") (cad service)"
+cad="$SEAMPATH_CAD_URL"
+call() {  # call METHOD URL [JSON]: prints the body; fails unless 2xx
+  local out code
+  out="$(curl -sS -m 60 "${auth[@]}" -X "$1" -H 'Content-Type: application/json' ${3:+--data-binary "$3"} \
+    -w '\n%{http_code}' "$2")" || fail "$1 $2: curl failed"
+  code="${out##*$'\n'}"
+  [[ $code == 2* ]] || fail "$1 $2 answered $code: ${out%$'\n'*}"
+  printf '%s' "${out%$'\n'*}"
+}
+mesh="$(call POST "$cad/v1/meshes" "{\"artifact\": \"$id\", \"units\": \"m\"}")"
+mesh_id="$(jq -r .mesh_id <<<"$mesh")"
+echo "mesh:      $(jq -c '{triangles, vertices, bbox, warnings}' <<<"$mesh")"
+# Two weld control points picked from above on the horizontal tube (top face at z = 25.4 mm).
+rays='[{"origin":[100,0,400],"direction":[0,0,-1]},{"origin":[150,0,400],"direction":[0,0,-1]}]'
+picks="$(call POST "$cad/v1/meshes/$mesh_id/pick" "{\"rays\": $rays}")"
+echo "picks:     $(jq -c '[.hits[] | {p1, p2}]' <<<"$picks")"
+[[ "$(jq '[.hits[] | select(.hit)] | length' <<<"$picks")" == 2 ]] || fail "the sample rays should both hit the tee"
+path="$(call POST "$cad/v1/meshes/$mesh_id/path" "{\"rays\": $rays}")"
+echo "frames:    $(jq -c '[.control_points[] | {weld: .weld.position, quaternion: .weld.quaternion, angles_deg: .weld.angles_deg}]' <<<"$path")"
+visible="$(call POST "$cad/v1/meshes/$mesh_id/visible" \
+  '{"view": {"orthographic": {"direction": [0, 0, -1]}}, "max_points": 5000, "seed": 1}')"
+echo "visible:   $(jq -c . <<<"$visible")"
+
 step "outcome"
 echo "services (all healthy):"
 for name in orchestrator cad scan registration export; do
@@ -140,4 +166,5 @@ for name in orchestrator cad scan registration export; do
 done
 echo "sample job: artifact $id"
 echo "  $(basename "$sample"): $size bytes, $sample_type; uploaded, fetched back, sha256 and bytes identical"
-echo "  (the welding pipeline is not implemented yet; this sample job runs the artifact store only)"
+echo "cad: mesh $mesh_id, 2 control points with tool frames, $(jq .count <<<"$visible") visible-surface samples ($(jq -r .cloud <<<"$visible"))"
+echo "  (scan, registration, export and jobs land with issues 4-7; the sample job runs what exists)"

@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
       return 1;
     }
     if (i == 0) {
-      for (const auto& h : nlohmann::json::parse(r->body)["hits"]) hits += h["hit"].get<bool>();
+      const auto response = nlohmann::json::parse(r->body);
+      for (const auto& h : response["hits"]) hits += h["hit"].get<bool>();
       continue;  // warm-up
     }
     ms.push_back(elapsed);

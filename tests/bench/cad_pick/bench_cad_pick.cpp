@@ -78,12 +78,14 @@ std::size_t count_differences(const std::vector<std::uint32_t>& a, const std::ve
   return n;
 }
 
-// One contender: casts all rays with the given thread count, returns the triangle id per ray.
+// One contender: `run` casts all rays with the given thread count (timed); `ids` then reads the
+// triangle id per ray from what it kept (not timed: a conversion for the comparison only).
 struct Case {
   std::string name;
-  std::function<std::vector<std::uint32_t>(unsigned)> run;
-  std::vector<std::uint32_t> ids;
+  std::function<void(unsigned)> run;
+  std::function<std::vector<std::uint32_t>()> ids;
   double rate[2] = {0, 0};  // rays/s with 1 and 2 threads
+  std::vector<std::uint32_t> result{};
 };
 
 // Each case: one warm-up run, then kRepeats timed runs back to back, so that every case is
@@ -96,9 +98,10 @@ void measure(std::vector<Case>& cases, double ray_count) {
       std::vector<double> s;
       for (int r = -1; r < kRepeats; ++r) {
         const auto t0 = Clock::now();
-        c.ids = c.run(threads[k]);
+        c.run(threads[k]);
         if (r >= 0) s.push_back(seconds_since(t0));
       }
+      c.result = c.ids();
       std::sort(s.begin(), s.end());
       c.rate[k] = ray_count / s[kRepeats / 2];
     }
@@ -143,19 +146,27 @@ int main(int argc, char** argv) {
   }, o3d_like_s);
 
   std::vector<Case> cases;
-  auto add = [&cases](std::string name, std::function<std::vector<std::uint32_t>(unsigned)> run) {
-    cases.push_back(Case{std::move(name), std::move(run), {}});
+  std::vector<seampath::cad::Pick> picks;
+  std::vector<seampath::cad::RayHit> hits;
+  std::vector<std::uint32_t> raw1, raw16, plain1, recipe, o3d;
+  auto add = [&cases](std::string name, std::function<void(unsigned)> run, std::function<std::vector<std::uint32_t>()> ids) {
+    cases.push_back(Case{std::move(name), std::move(run), std::move(ids)});
   };
-  add("(a) seampath pick (p1, p2 refined)", [&](unsigned t) { return ids_of(seampath::cad::pick(*scene, mesh, rays, t)); });
-  add("    RayScene::intersect batch (no p1)", [&](unsigned t) { return ids_of(scene->intersect(rays, t)); });
-  add("(b) raw rtcIntersect1, same scene", [&](unsigned t) { return bench::raw_intersect1(robust, rtc_rays, t); });
-  add("    raw rtcIntersect16 packets", [&](unsigned t) { return bench::raw_intersect16(robust, rtc_rays, t); });
-  add("    raw rtcIntersect1, no ROBUST flag", [&](unsigned t) { return bench::raw_intersect1(plain, rtc_rays, t); });
-  add("(c') Open3D 0.16 recipe, mask fixed", [&](unsigned t) { return bench::open3d_recipe(o3d_like, rays6, t); });
+  auto keep = [](const std::vector<std::uint32_t>& v) { return [&v] { return v; }; };
+  add("(a) seampath pick (p1, p2 refined)", [&](unsigned t) { picks = seampath::cad::pick(*scene, mesh, rays, t); },
+      [&] { return ids_of(picks); });
+  add("    RayScene::intersect batch (no p1)", [&](unsigned t) { hits = scene->intersect(rays, t); },
+      [&] { return ids_of(hits); });
+  add("(b) raw rtcIntersect1, same scene", [&](unsigned t) { raw1 = bench::raw_intersect1(robust, rtc_rays, t); }, keep(raw1));
+  add("    raw rtcIntersect16 packets", [&](unsigned t) { raw16 = bench::raw_intersect16(robust, rtc_rays, t); }, keep(raw16));
+  add("    raw rtcIntersect1, no ROBUST flag", [&](unsigned t) { plain1 = bench::raw_intersect1(plain, rtc_rays, t); },
+      keep(plain1));
+  add("(c') Open3D 0.16 recipe, mask fixed", [&](unsigned t) { recipe = bench::open3d_recipe(o3d_like, rays6, t); },
+      keep(recipe));
 #ifdef SEAMPATH_BENCH_OPEN3D
   bench::Open3dPeer peer(mesh, rays6);
   timed([&] { return peer.cast(1); }, o3d_first_s);  // the first call commits: Open3D builds lazily
-  add("(c) Open3D 0.16 CastRays (never hits)", [&](unsigned t) { return peer.cast(static_cast<int>(t)); });
+  add("(c) Open3D 0.16 CastRays (never hits)", [&](unsigned t) { o3d = peer.cast(static_cast<int>(t)); }, keep(o3d));
 #endif
   measure(cases, static_cast<double>(rays.size()));
 
@@ -178,12 +189,12 @@ int main(int argc, char** argv) {
   std::printf("notes: threads = the count passed to each (Open3D: CastRays(rays, nthreads), a tbb::task_arena of\n"
               "that size). (c) never hits: Open3D 0.16 casts with ray.mask = 0 and Debian's Embree has ray masks\n"
               "on, so its time is a hitless traversal. (c') re-enacts Open3D's CastRays with the mask fixed.\n");
-  const auto misses = static_cast<std::size_t>(std::count(a.ids.begin(), a.ids.end(), bench::kMiss));
-  std::printf("\nhits of (a): %zu of %zu rays\n", a.ids.size() - misses, rays.size());
+  const auto misses = static_cast<std::size_t>(std::count(a.result.begin(), a.result.end(), bench::kMiss));
+  std::printf("\nhits of (a): %zu of %zu rays\n", a.result.size() - misses, rays.size());
   for (const Case& c : cases)
-    if (&c != &a) std::printf("%-40s vs (a): %6zu rays differ in hit or triangle\n", c.name.c_str(), count_differences(c.ids, a.ids));
+    if (&c != &a) std::printf("%-40s vs (a): %6zu rays differ in hit or triangle\n", c.name.c_str(), count_differences(c.result, a.result));
   std::printf("load average at end: %s\n", loadavg().c_str());
   rtcReleaseScene(plain);
   rtcReleaseScene(o3d_like);
-  return count_differences(a.ids, find("(b)").ids) == 0 ? EXIT_SUCCESS : EXIT_FAILURE;  // (a) and (b) must agree
+  return count_differences(a.result, find("(b)").result) == 0 ? EXIT_SUCCESS : EXIT_FAILURE;  // (a) and (b) must agree
 }

@@ -53,7 +53,7 @@ std::vector<std::uint32_t> raw_intersect16(RTCScene scene, const std::vector<RTC
     rtcInitIntersectContext(&context);
     for (std::size_t first = begin; first < end; first += 16) {
       RTCRayHit16 p;  // SoA packet; declared 64-byte aligned by Embree
-      int valid[16];
+      alignas(64) int valid[16];  // Embree requires the mask aligned like the packet
       for (int k = 0; k < 16; ++k) {
         const std::size_t i = first + k;
         valid[k] = i < end ? -1 : 0;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "cad_problems.hpp"
 #include "seampath/geometry/json_codec.hpp"
 
@@ -100,15 +102,29 @@ tl::expected<cad::VisibilityOptions, http::Response> decode_visibility(const nlo
   return options;
 }
 
-nlohmann::json encode_pick(const cad::Pick& pick) {
-  if (!pick.hit) return {{"hit", false}};
-  return {{"hit", true},
-          {"p1", geom::encode_point(pick.p1)},
-          {"p2", geom::encode_point(pick.p2)},
-          {"triangle", pick.triangle},
-          {"barycentric", {pick.u, pick.v}},
-          {"distance", pick.distance},
-          {"normal", geom::encode_point(pick.normal)}};
+std::string encode_picks(const std::vector<cad::Pick>& picks) {
+  fmt::memory_buffer out;
+  fmt::format_to(std::back_inserter(out), "{{\"hits\":[");
+  // fmt prints doubles in their shortest round-trip form, as nlohmann does.
+  auto point = [&out](const geom::Vec3& p) { fmt::format_to(std::back_inserter(out), "[{},{},{}]", p.x(), p.y(), p.z()); };
+  for (std::size_t i = 0; i < picks.size(); ++i) {
+    const cad::Pick& p = picks[i];
+    if (i) out.push_back(',');
+    if (!p.hit) {
+      fmt::format_to(std::back_inserter(out), "{{\"hit\":false}}");
+      continue;
+    }
+    fmt::format_to(std::back_inserter(out), "{{\"hit\":true,\"p1\":");
+    point(p.p1);
+    fmt::format_to(std::back_inserter(out), ",\"p2\":");
+    point(p.p2);
+    fmt::format_to(std::back_inserter(out), ",\"triangle\":{},\"barycentric\":[{},{}],\"distance\":{},\"normal\":", p.triangle,
+                   p.u, p.v, p.distance);
+    point(p.normal);
+    out.push_back('}');
+  }
+  fmt::format_to(std::back_inserter(out), "]}}");
+  return fmt::to_string(out);
 }
 
 nlohmann::json encode_control_point(std::size_t index, const cad::ControlPointInput& input,

@@ -18,7 +18,8 @@ tl::expected<std::vector<cad::Ray>, http::Response> decode_rays(const nlohmann::
 tl::expected<cad::PinholeCamera, http::Response> decode_camera(const nlohmann::json& j, const std::string& base);
 tl::expected<cad::VisibilityOptions, http::Response> decode_visibility(const nlohmann::json& body);
 
-nlohmann::json encode_pick(const cad::Pick& pick);
+// {"hits":[…]} written directly as text: for 100,000 rays a JSON DOM costs more than the picking.
+std::string encode_picks(const std::vector<cad::Pick>& picks);
 nlohmann::json encode_control_point(std::size_t index, const cad::ControlPointInput& input,
                                     const cad::ControlPointFrames& frames);
 

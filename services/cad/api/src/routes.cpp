@@ -132,9 +132,7 @@ http::Response CadService::pick(http::Request& req) {
   auto rays = decode_rays((*body)["rays"], "/rays");
   if (!rays) return rays.error();
   const auto picks = cad::pick(*(*mesh)->scene, (*mesh)->loaded.mesh, *rays);
-  nlohmann::json hits = nlohmann::json::array();
-  for (const auto& p : picks) hits.push_back(encode_pick(p));
-  return service::json_ok(200, {{"hits", std::move(hits)}});
+  return http::json_response(200, encode_picks(picks));
 }
 
 http::Response CadService::path(http::Request& req) {

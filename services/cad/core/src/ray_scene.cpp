@@ -101,7 +101,7 @@ struct RayScene::Impl {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRayHit16 p;  // structure of arrays, 64-byte aligned by its declaration
-    int valid[kBlock];
+    alignas(64) int valid[kBlock];  // Embree requires the mask aligned like the packet
     const float tnear = to_float_t(std::max(t_min, 0.0)), tfar = to_float_t(t_max);
     for (std::size_t k = 0; k < kBlock; ++k) {
       const Ray& r = rays[k < n ? k : 0];  // idle lanes get a copy of a real ray: no NaNs in flight

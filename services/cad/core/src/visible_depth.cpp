@@ -1,9 +1,11 @@
 // The depth image of a view (visible_surface.hpp): one ray per pixel centre, first hit exact.
 //
-// Primary rays are coherent, so they go to Embree as 4×4-pixel packets (rtcIntersect16 on the
-// RayScene's own scene) rather than one RayScene::intersect each: 2.6× faster on the 1M-triangle
-// bench (61 vs 160 ms per 1024² image, one thread). Embree picks the triangle in float; t is then
-// recomputed in double against that triangle, as RayScene::intersect does.
+// Primary rays are coherent, so they go to Embree as 4×4-pixel packets (rtcIntersect16) with the
+// COHERENT context flag, on the RayScene's own scene (RayScene::embree_scene). RayScene has no
+// coherent-ray entry point: on the 1M-triangle bench one 1024² image took 57 ms this way against
+// 115 ms through RayScene::intersect_into in the same 4×4 order (91 ms without the flag) and
+// 227 ms one RayScene::intersect per pixel (one thread each). Embree picks the triangle in float;
+// t is then recomputed in double against that triangle, as RayScene does.
 #include <embree3/rtcore.h>
 
 #include <cmath>

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "visible_area.hpp"
 #include "visible_parallel.hpp"
@@ -110,7 +111,9 @@ tl::unexpected<VisibilityError> fail(VisibilityErrorCode code, const char* what)
 tl::expected<VisibleSurface, VisibilityError> sample_visible_surface(const RayScene& scene,
                                                                       const geom::TriangleMesh& mesh,
                                                                       const VisibilityOptions& options) {
-  const auto view = detail::resolve_view(options, mesh.bbox());
+  if (scene.triangle_count() != mesh.triangles.size())  // a caller's bug, not a request's
+    throw std::invalid_argument("sample_visible_surface: the scene was not built from this mesh");
+  const auto view = detail::resolve_view(options, scene.bounds());  // = mesh.bbox(), computed once
   if (!view) return tl::unexpected(view.error());
   if (!(options.density_per_mm2 >= 0) || !std::isfinite(options.density_per_mm2))
     return fail(VisibilityErrorCode::invalid_options, "density_per_mm2 must be finite and >= 0");
@@ -122,11 +125,11 @@ tl::expected<VisibleSurface, VisibilityError> sample_visible_surface(const RaySc
   if (!(area > 0)) return fail(VisibilityErrorCode::nothing_visible, "no triangle faces the view inside its frustum");
 
   // The count's upper bound (every candidate visible); the real target follows the acceptance rate.
-  const double density = options.density_per_mm2;
-  const auto cap = static_cast<std::size_t>(
-      density > 0 ? std::min(static_cast<double>(options.max_points), std::ceil(density * area))
-                  : static_cast<double>(options.max_points));
-  const std::size_t budget = std::max(kPilot, static_cast<std::size_t>(kBudgetFactor * static_cast<double>(cap)));
+  // Counts are computed in double and clamped below 2^60, so no conversion can overflow.
+  const double density = options.density_per_mm2, max_points = std::min(static_cast<double>(options.max_points), 0x1p60);
+  const auto cap = static_cast<std::size_t>(density > 0 ? std::min(max_points, std::ceil(density * area)) : max_points);
+  const std::size_t budget =
+      std::max(kPilot, static_cast<std::size_t>(std::min(kBudgetFactor * static_cast<double>(cap), 0x1p60)));
   std::mt19937_64 rng(options.seed);
   std::vector<Draw> draws;
   std::vector<Candidate> batch, kept;
@@ -143,7 +146,8 @@ tl::expected<VisibleSurface, VisibilityError> sample_visible_surface(const RaySc
       if (c.visible) kept.push_back(c);
     drawn += draws.size();
     const double rate = static_cast<double>(kept.size()) / static_cast<double>(drawn);
-    if (density > 0) target = std::min(cap, static_cast<std::size_t>(std::llround(density * area * rate)));
+    if (density > 0)
+      target = static_cast<std::size_t>(std::min(static_cast<double>(cap), std::round(density * area * rate)));
     if (kept.size() >= target || drawn >= budget) break;
     // Enough for the rest at the observed rate, +10 %; with nothing accepted yet, all that is left.
     const double expect = kept.empty() ? 0 : static_cast<double>(target - kept.size()) / rate * 1.1;

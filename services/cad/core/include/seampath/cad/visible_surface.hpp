@@ -72,12 +72,12 @@ struct DepthImage {
 struct VisibleSurface {
   geom::PointCloud samples;            // points + unit normals (facing the viewer)
   std::vector<std::uint32_t> triangles;  // source triangle of each sample
-  double visible_area_mm2 = 0;         // estimated area seen
+  double visible_area_mm2 = 0;         // candidate area × accepted / drawn (a binomial estimate)
   std::optional<DepthImage> depth;
 };
 
-// invalid_view: fx/fy/width/height ≤ 0, near < 0 or near ≥ far, a non-unit-able pose
-// quaternion, a zero direction, anything non-finite; invalid_options: density < 0 or NaN, a
+// invalid_view: fx/fy/width/height ≤ 0, near < 0 or near ≥ far (far may be +inf), a zero pose
+// quaternion, a zero direction, anything else non-finite; invalid_options: density < 0 or NaN, a
 // non-finite second centre; nothing_visible: no candidate triangle, or none of the candidates
 // drawn was visible.
 enum class VisibilityErrorCode { invalid_view, invalid_options, nothing_visible };
@@ -86,7 +86,8 @@ struct VisibilityError {
   std::string message;
 };
 
-// `scene` must be built from `mesh` (whose indices RayScene has therefore checked).
+// `scene` must be built from `mesh` (whose indices RayScene has therefore checked); a scene with
+// another triangle count throws std::invalid_argument.
 tl::expected<VisibleSurface, VisibilityError> sample_visible_surface(const RayScene& scene,
                                                                       const geom::TriangleMesh& mesh,
                                                                       const VisibilityOptions& options);
