@@ -29,7 +29,11 @@ http::Response problem_for(const cad::PathError& e, std::string_view list) {
 }
 
 http::Response problem_for(const cad::VisibilityError& e) {
-  if (e.code == cad::VisibilityErrorCode::invalid_view) return field_problem("/view", e.message);
+  switch (e.code) {
+    case cad::VisibilityErrorCode::invalid_view: return field_problem("/view", e.message);
+    case cad::VisibilityErrorCode::invalid_options: return field_problem("", e.message);
+    case cad::VisibilityErrorCode::nothing_visible: break;
+  }
   return http::problem_response(422, e.message);
 }
 
