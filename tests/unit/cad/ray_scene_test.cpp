@@ -178,7 +178,7 @@ TEST(RayScene, BatchEqualsSingleRayForAnyThreadCount) {
       ASSERT_EQ(batch[i].hit, single.hit) << "ray " << i << " threads " << threads;
       if (!single.hit) continue;
       EXPECT_EQ(batch[i].triangle, single.triangle);
-      EXPECT_EQ(batch[i].t, single.t);  // same code path: bit-identical
+      EXPECT_EQ(batch[i].t, single.t);  // packet vs rtcIntersect1, then the same double refinement
       EXPECT_EQ(batch[i].u, single.u);
       EXPECT_EQ(batch[i].v, single.v);
     }

@@ -39,7 +39,8 @@ class RayScene {
   // single precision; t, u, v are then recomputed in double against that triangle, so the hit
   // point lies on it to double rounding (u, v may stray outside [0, 1] by rounding at an edge).
   RayHit intersect(const Ray& ray, double t_min = 0, double t_max = std::numeric_limits<double>::infinity()) const;
-  // Batch; `threads` 0 = one per core. Results in ray order.
+  // Batch; `threads` 0 = one per core. Results in ray order. Faster per ray than single calls
+  // (rays go through Embree in packets of 16 and their refinements overlap).
   std::vector<RayHit> intersect(std::span<const Ray> rays, unsigned threads = 0) const;
   // The same on the calling thread into a caller's buffer (out.size() == rays.size()): for callers
   // that already split the work, such as pick().
