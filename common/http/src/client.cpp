@@ -84,6 +84,7 @@ tl::expected<ClientResponse, std::string> Client::request(Method method, std::st
   ec = run_op(ioc, [&](auto handler) { stream.async_connect(endpoints, handler); });
   const std::string where = base_.host + ":" + std::to_string(base_.port);
   if (ec) return tl::unexpected("cannot connect to " + where + ": " + ec.message());
+  stream.socket().set_option(tcp::no_delay(true), ec);
 
   bhttp::request<bhttp::string_body> req{to_verb(method), base_.base_path + std::string(target), 11};
   req.set(bhttp::field::host, where);

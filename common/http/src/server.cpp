@@ -83,6 +83,8 @@ awaitable<void> Server::Impl::accept_loop() {
       spdlog::warn("accept failed: {}", ec.message());
       continue;
     }
+    // Responses go out in one write; Nagle's algorithm would only add a delayed-ACK wait.
+    socket.set_option(tcp::no_delay(true), ec);
     auto conn = std::make_shared<Connection>(std::move(socket));
     {
       std::lock_guard lock(connections_mutex);
