@@ -180,7 +180,12 @@ TEST_F(CadContract, BadMeshesAndUnknownIdsAreProblems) {
   EXPECT_TRUE(is_problem(post("/v1/meshes", "", "model/stl"), 400));
   EXPECT_TRUE(is_problem(post("/v1/meshes", "solid x\n facet normal 0 0 0\n  outer loop\n   vertex 0 0", "model/stl"), 422));
   EXPECT_TRUE(is_problem(post("/v1/meshes", std::string(200, '\x07'), "model/stl"), 422));
+  EXPECT_TRUE(is_problem(post("/v1/meshes", "solid empty\nendsolid empty\n", "model/stl"), 422));  // no triangles
+  std::string nan_cube = kCube;
+  nan_cube.replace(nan_cube.find("vertex ") + 7, 8, "nan");
+  EXPECT_TRUE(is_problem(post("/v1/meshes", nan_cube, "model/stl"), 422));
   EXPECT_TRUE(is_problem(post("/v1/meshes?units=furlong", kCube, "model/stl"), 400));
+  EXPECT_TRUE(is_problem(post("/v1/meshes?format=dwg", kCube, "model/stl"), 415));
   EXPECT_TRUE(is_problem(post("/v1/meshes", R"({"artifact": "sha256:nothex"})"), 422));
   auto unknown = client_for(*service_).request(http::Method::get, "/v1/meshes/" + std::string(64, 'a') + "-mm");
   ASSERT_TRUE(unknown);
