@@ -1,0 +1,2 @@
+file(GLOB SEAMPATH_SCAN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+seampath_test(scan_core_test LABEL unit SOURCES ${SEAMPATH_SCAN_TESTS} DEPS seampath_scan_core)
