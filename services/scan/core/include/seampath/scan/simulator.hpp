@@ -1,0 +1,43 @@
+#pragma once
+// Image simulator of the parallel stripe scanner (DESIGN.md §4): one camera ray per pixel centre,
+// first hit on a mesh, stripe light from the light-plane coordinate of the hit, projector shadow,
+// blur, ambient, noise, 8-bit saturation. Ground truth per pixel for testing the decoder.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "seampath/geometry/types.hpp"
+#include "seampath/scan/scanner_model.hpp"
+
+namespace seampath::scan {
+
+struct SimulationOptions {
+  // Full width at half maximum of a stripe on the image, in rows (measured across the stripe).
+  double stripe_width_px = 4.0;
+  double amplitude = 200.0;  // peak stripe light above ambient, grey levels
+  double ambient = 10.0;     // everywhere, also on the background and in shadow
+  double blur_sigma_px = 0.0;   // optional isotropic Gaussian blur of the lit image (0 = none)
+  double noise_sigma = 0.0;     // additive Gaussian noise, grey levels
+  std::uint64_t seed = 1;
+  // Pose of the mesh in S (S ← mesh); identity when the mesh is already given in S.
+  std::optional<Eigen::Isometry3d> T_S_mesh;
+  unsigned threads = 1;  // ray casting threads (0 = one per core)
+};
+
+struct SimulatedScan {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> image;   // width×height, row-major, 8-bit grey
+  std::vector<double> depth;         // ground-truth d = Dp − x per pixel, NaN where no hit
+  std::vector<geom::Vec3> point_S;   // ground-truth surface point in S, NaN where no hit
+  std::vector<std::uint8_t> lit;     // 1 where the projector sees the hit point
+  [[nodiscard]] std::size_t index(int row, int col) const {
+    return static_cast<std::size_t>(row) * static_cast<std::size_t>(width) + static_cast<std::size_t>(col);
+  }
+};
+
+// Throws std::invalid_argument for an invalid calibration (see validate()).
+SimulatedScan simulate(const geom::TriangleMesh& mesh, const Calibration& calib, const SimulationOptions& opt = {});
+
+}  // namespace seampath::scan
