@@ -5,4 +5,4 @@ file(GLOB SEAMPATH_SCAN_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 seampath_library(seampath_scan_core
   SOURCES ${SEAMPATH_SCAN_CORE_SOURCES}
   PUBLIC_DEPS seampath_geometry tl::expected Eigen3::Eigen
-  PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
+  PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads seampath_cad_core)

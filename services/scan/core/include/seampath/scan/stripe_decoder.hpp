@@ -1,0 +1,75 @@
+#pragma once
+// Stripe image → points in S (DESIGN.md §4): per-column peak finding with sub-pixel centres,
+// linking into segments across columns, indexing (direct, or by connectivity), equation 7.
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <tl/expected.hpp>
+
+#include "seampath/geometry/types.hpp"
+#include "seampath/scan/scanner_model.hpp"
+
+namespace seampath::scan {
+
+// Grey image, row-major. 8-bit input is widened; 16-bit keeps its full range.
+struct GreyImage {
+  int width = 0, height = 0;
+  std::vector<std::uint16_t> data;
+  static GreyImage from_u8(int width, int height, std::span<const std::uint8_t> pixels);
+};
+
+enum class DecodeErrorCode { size_mismatch, no_stripes, bad_calibration, unreadable_image };
+struct DecodeError {
+  DecodeErrorCode code;
+  std::string message;
+};
+
+// PNG/TIFF (or anything OpenCV reads) from memory: 8/16-bit grey, colour converted to grey.
+tl::expected<GreyImage, DecodeError> read_image(std::span<const std::uint8_t> bytes);
+
+struct DecodeOptions {
+  // A peak counts where (value − local background) > max(min_contrast, k_noise·σ), with the
+  // background the minimum over ±1 stripe pitch and σ the image noise estimated from horizontal
+  // neighbour differences (stripes run across the image, so those differences are mostly noise).
+  double min_contrast = 20.0;  // in the image's grey levels
+  double k_noise = 6.0;
+  double link_tolerance_px = 1.5;   // max row jump between a centre and its neighbour column's
+  int min_segment_length = 8;       // shorter segments are rejected (noise, glints)
+  int min_link_votes = 5;           // columns that must agree before two segments are stacked
+  double neighbour_gap_tolerance = 0.2;  // |gap/pitch − 1| for vertically adjacent stripes
+};
+
+struct DecodedPoint {
+  geom::Vec3 p_S;
+  int stripe = 0;   // light-plane index n
+  float row = 0;    // sub-pixel centre row
+  int col = 0;
+};
+
+struct DecodedScan {
+  std::vector<DecodedPoint> points;
+  int stripes_found = 0;       // indexed segments
+  int segments_rejected = 0;   // ambiguous, conflicting or too short
+  int centres_rejected = 0;    // centres on rejected segments
+  int empty_columns = 0;       // columns without any centre
+  // Organised grid: grid[(n − n_min)·width + col] = index into points, or −1.
+  int grid_stripes = 0, grid_width = 0;
+  std::vector<std::int32_t> grid;
+  // Time split in milliseconds (filled always; cheap).
+  double ms_centres = 0, ms_indexing = 0, ms_triangulation = 0;
+};
+
+tl::expected<DecodedScan, DecodeError> decode(const GreyImage& img, const Calibration& calib,
+                                              const DecodeOptions& opt = {});
+
+// Triangles between neighbouring stripes and columns of the grid; a triangle is left out where
+// two of its corners differ in depth (d = Dp − x) by more than max_jump_mm.
+geom::TriangleMesh grid_mesh(const DecodedScan& scan, const Calibration& calib, double max_jump_mm = 2.0);
+
+// p_base = T_base_S · p_S for every decoded point (T_base_S = robot_pose · hand_eye).
+std::vector<geom::Vec3> to_base(const DecodedScan& scan, const Eigen::Isometry3d& T_base_S);
+
+}  // namespace seampath::scan

@@ -1,0 +1,107 @@
+#include "seampath/scan/cloud_io.hpp"
+
+#include <cmath>
+
+#include "cloud_parse.hpp"
+
+namespace seampath::scan {
+namespace {
+
+bool starts_with_word(std::string_view s, std::string_view w) {
+  return s.substr(0, w.size()) == w;
+}
+
+// Drops non-finite points, scales to mm, and keeps normals only if all kept ones are usable.
+tl::expected<CloudRead, CloudError> finish(detail::RawCloud raw, CloudFormat format,
+                                           double mm_per_unit) {
+  CloudRead out;
+  out.format = format;
+  out.declared_points = raw.declared;
+  const bool has_normals = !raw.normals.empty() && raw.normals.size() == raw.points.size();
+  bool normals_ok = has_normals;
+  out.cloud.points.reserve(raw.points.size());
+  if (has_normals) out.cloud.normals.reserve(raw.points.size());
+  for (std::size_t i = 0; i < raw.points.size(); ++i) {
+    if (!raw.points[i].allFinite()) {
+      ++out.dropped_non_finite;
+      continue;
+    }
+    out.cloud.points.push_back(raw.points[i] * mm_per_unit);
+    if (has_normals) {
+      const geom::Vec3& n = raw.normals[i];
+      const double norm = n.norm();
+      if (!std::isfinite(norm) || norm < 1e-12) normals_ok = false;
+      out.cloud.normals.push_back(normals_ok ? geom::Vec3(n / norm) : geom::Vec3::Zero());
+    }
+  }
+  if (!normals_ok) out.cloud.normals.clear();
+  if (out.cloud.points.empty()) {
+    return tl::unexpected(CloudError{CloudErrorKind::no_points,
+                                     "no finite points (" + std::to_string(out.dropped_non_finite) +
+                                         " non-finite dropped)"});
+  }
+  return out;
+}
+
+}  // namespace
+
+CloudFormat detect_format(std::string_view bytes) {
+  if (starts_with_word(bytes, "ply")) return CloudFormat::ply;
+  // PCD files open with a comment line, or directly with one of the header keywords.
+  for (std::string_view key : {"# .PCD", "VERSION", "FIELDS"}) {
+    if (starts_with_word(bytes, key)) return CloudFormat::pcd;
+  }
+  return CloudFormat::xyz;
+}
+
+tl::expected<CloudRead, CloudError> read_cloud(std::string_view bytes, CloudFormat fmt,
+                                               double mm_per_unit) {
+  if (bytes.empty()) return tl::unexpected(CloudError{CloudErrorKind::empty, "no bytes"});
+  if (!(std::isfinite(mm_per_unit) && mm_per_unit > 0)) {
+    return tl::unexpected(CloudError{CloudErrorKind::parse, "mm_per_unit must be > 0"});
+  }
+  if (fmt == CloudFormat::detect) fmt = detect_format(bytes);
+  detail::ParseResult raw = fmt == CloudFormat::ply   ? detail::parse_ply(bytes)
+                            : fmt == CloudFormat::pcd ? detail::parse_pcd(bytes)
+                                                      : detail::parse_xyz(bytes);
+  if (!raw) return tl::unexpected(CloudError{CloudErrorKind::parse, std::move(raw.error())});
+  return finish(std::move(*raw), fmt, mm_per_unit);
+}
+
+namespace detail {
+
+// One point per line: "x y z" or "x y z nx ny nz" (spaces, tabs or commas), the same column
+// count on every line; blank lines and '#' comments are skipped.
+ParseResult parse_xyz(std::string_view bytes) {
+  RawCloud raw;
+  std::size_t pos = 0;
+  std::size_t line_no = 0;
+  std::size_t columns = 0;
+  while (auto line = next_line(bytes, pos)) {
+    ++line_no;
+    const std::size_t hash = line->find('#');
+    const std::vector<std::string_view> tok = words(line->substr(0, hash));
+    if (tok.empty()) continue;
+    if (tok.size() != 3 && tok.size() != 6) {
+      return tl::unexpected("line " + std::to_string(line_no) + ": expected 3 or 6 numbers, got " +
+                            std::to_string(tok.size()));
+    }
+    if (columns == 0) columns = tok.size();
+    if (tok.size() != columns) {
+      return tl::unexpected("line " + std::to_string(line_no) + ": column count changed");
+    }
+    double v[6];
+    for (std::size_t k = 0; k < tok.size(); ++k) {
+      const auto d = to_double(tok[k]);
+      if (!d) return tl::unexpected("line " + std::to_string(line_no) + ": not a number");
+      v[k] = *d;
+    }
+    raw.points.emplace_back(v[0], v[1], v[2]);
+    if (columns == 6) raw.normals.emplace_back(v[3], v[4], v[5]);
+  }
+  raw.declared = raw.points.size();
+  return raw;
+}
+
+}  // namespace detail
+}  // namespace seampath::scan
