@@ -105,6 +105,24 @@ TEST_F(CadContract, PickGivesBoxEntryAndExactHit) {
   expect_point(hits[3]["normal"], -1, 0, 0);
 }
 
+TEST_F(CadContract, BinaryRaysGiveTheSameHitsAsJson) {
+  const std::string id = load(kCubeTower);
+  const double rays[2][6] = {{5, 5, 100, 0, 0, -1}, {-30, 5, 5, 2, 0, 0}};
+  std::string binary(reinterpret_cast<const char*>(rays), sizeof rays);
+  auto b = post("/v1/meshes/" + id + "/pick", binary, "application/vnd.seampath.rays");
+  auto j = post("/v1/meshes/" + id + "/pick",
+                nlohmann::json{{"rays", {ray({5, 5, 100}, {0, 0, -1}), ray({-30, 5, 5}, {2, 0, 0})}}}.dump());
+  ASSERT_EQ(b.status, 200u) << b.body;
+  EXPECT_TRUE(matches_schema(b.body, "cad-pick-response.schema.json"));
+  EXPECT_EQ(nlohmann::json::parse(b.body), nlohmann::json::parse(j.body));
+  EXPECT_TRUE(is_problem(post("/v1/meshes/" + id + "/pick", binary.substr(0, 47), "application/vnd.seampath.rays"), 400));
+  const double zero[6] = {0, 0, 5, 0, 0, 0};
+  auto z = post("/v1/meshes/" + id + "/pick", std::string(reinterpret_cast<const char*>(zero), sizeof zero),
+                "application/vnd.seampath.rays");
+  ASSERT_TRUE(is_problem(z, 422));
+  EXPECT_EQ(nlohmann::json::parse(z.body)["errors"][0]["pointer"], "/rays/0/direction");
+}
+
 TEST_F(CadContract, PickRejectsZeroDirectionsAndNonUnitQuaternions) {
   const std::string id = load(kCube);
   auto zero = post("/v1/meshes/" + id + "/pick", nlohmann::json{{"rays", {ray({0, 0, 5}, {0, 0, 0})}}}.dump());

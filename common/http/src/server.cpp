@@ -148,6 +148,9 @@ awaitable<Response> Server::Impl::serve(Connection& conn, beast::flat_buffer& bu
       co_await bhttp::async_write(conn.stream, cont, asio::redirect_error(use_awaitable, ec));
     }
   }
+  // Beast reads at most the buffer's free capacity per call; a small buffer turns a 1 MB body
+  // into a thousand reads (20 ms here). Room for 64 KiB reads, released after the request.
+  if (body_expected) buffer.reserve(buffer.size() + 64 * 1024);
   if (route.options.sink) {
     req.sink = route.options.sink(req);
     if (!req.sink) {  // the factory refused the request up front; its handler says why
@@ -263,6 +266,7 @@ awaitable<void> Server::Impl::session(std::shared_ptr<Connection> conn) {
     conn->disarm();
     conn->busy = false;
     if (ec || close) break;
+    if (buffer.capacity() > 64 * 1024 && buffer.size() == 0) buffer.shrink_to_fit();
   }
   // Lingering close: discard what the client still sends (an unread body after an early 413),
   // so that closing does not reset the connection before the client has read the response.

@@ -50,15 +50,25 @@ int main(int argc, char** argv) {
     const double x = in_range(0), y = in_range(1);
     list.push_back({{"origin", {x, y, hi[2].get<double>() + 100}}, {"direction", {0, 0, -1}}});
   }
-  const std::string body = nlohmann::json{{"rays", list}}.dump();
-  http::Headers json;
-  json.set("content-type", "application/json");
-
+  const std::string json_body = nlohmann::json{{"rays", list}}.dump();
+  std::string binary_body;  // the same rays as little-endian float64 ox oy oz dx dy dz
+  for (const auto& r : list) {
+    for (const auto& key : {"origin", "direction"}) {
+      for (int k = 0; k < 3; ++k) {
+        const double v = r[key][k].get<double>();
+        binary_body.append(reinterpret_cast<const char*>(&v), sizeof v);
+      }
+    }
+  }
+  for (const bool binary : {false, true}) {
+  const std::string& body = binary ? binary_body : json_body;
+  http::Headers headers;
+  headers.set("content-type", binary ? "application/vnd.seampath.rays" : "application/json");
   std::vector<double> ms;
   std::size_t hits = 0;
   for (int i = 0; i < 25; ++i) {
     const auto start = std::chrono::steady_clock::now();
-    auto r = client.request(http::Method::post, "/v1/meshes/" + id + "/pick", body, json);
+    auto r = client.request(http::Method::post, "/v1/meshes/" + id + "/pick", body, headers);
     const double elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (!r || r->status != 200) {
       std::fprintf(stderr, "pick failed: %s\n", r ? r->body.c_str() : r.error().c_str());
@@ -72,10 +82,11 @@ int main(int argc, char** argv) {
     ms.push_back(elapsed);
   }
   std::sort(ms.begin(), ms.end());
-  std::printf("POST /pick, %d rays (%zu hits), request %zu bytes, bunny %s triangles\n", rays, hits, body.size(),
-              summary["triangles"].dump().c_str());
+  std::printf("POST /pick, %d rays as %s (%zu hits), request %zu bytes, bunny %s triangles\n", rays,
+              binary ? "binary" : "JSON", hits, body.size(), summary["triangles"].dump().c_str());
   std::printf("  median %.2f ms   p90 %.2f ms   min %.2f ms   (24 requests after one warm-up)\n", ms[ms.size() / 2],
               ms[ms.size() * 9 / 10], ms.front());
+  }
   cad.stop();
   std::filesystem::remove_all(dir);
   return 0;

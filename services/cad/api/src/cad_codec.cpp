@@ -1,11 +1,15 @@
 #include "cad_codec.hpp"
 
 #include <cmath>
+#include <algorithm>
+#include <bit>
+#include <cstring>
 #include <numbers>
 
 #include <fmt/format.h>
 
 #include "cad_problems.hpp"
+#include "seampath/http/problem.hpp"
 #include "seampath/geometry/json_codec.hpp"
 
 namespace seampath::cad_api {
@@ -35,6 +39,30 @@ tl::expected<cad::PinholeCamera, http::Response> decode_camera(const nlohmann::j
   camera.cx = j.at("cx").get<double>();
   camera.cy = j.at("cy").get<double>();
   return camera;
+}
+
+tl::expected<std::vector<cad::Ray>, http::Response> decode_binary_rays(std::string_view bytes, std::size_t max_rays) {
+  constexpr std::size_t kRayBytes = 6 * sizeof(double);
+  static_assert(std::endian::native == std::endian::little, "binary rays are little-endian");
+  if (bytes.empty() || bytes.size() % kRayBytes != 0) {
+    return tl::make_unexpected(http::problem_response(
+        400, fmt::format("A binary ray body holds 48 bytes per ray; got {} bytes.", bytes.size())));
+  }
+  const std::size_t n = bytes.size() / kRayBytes;
+  if (n > max_rays) return tl::make_unexpected(http::problem_response(413, fmt::format("{} rays exceed the limit of {}.", n, max_rays)));
+  std::vector<cad::Ray> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double v[6];
+    std::memcpy(v, bytes.data() + i * kRayBytes, kRayBytes);
+    if (!std::all_of(std::begin(v), std::end(v), [](double x) { return std::isfinite(x); })) {
+      return tl::make_unexpected(field_problem("/rays/" + std::to_string(i), "the ray has a non-finite coordinate"));
+    }
+    out[i] = {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+    if (!(out[i].direction.norm() > 1e-12)) {
+      return tl::make_unexpected(field_problem("/rays/" + std::to_string(i) + "/direction", "the ray direction has zero length"));
+    }
+  }
+  return out;
 }
 
 tl::expected<std::vector<cad::Ray>, http::Response> decode_rays(const nlohmann::json& rays, const std::string& base) {

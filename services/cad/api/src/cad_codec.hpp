@@ -15,6 +15,10 @@ namespace seampath::cad_api {
 
 // rays: [{"origin","direction"} | {"pixel","camera"}] at JSON pointer `base` ("/rays").
 tl::expected<std::vector<cad::Ray>, http::Response> decode_rays(const nlohmann::json& rays, const std::string& base);
+// Binary pick rays: little-endian float64 ox oy oz dx dy dz per ray (48 bytes), at most `max_rays`.
+inline constexpr std::string_view kBinaryRaysMediaType = "application/vnd.seampath.rays";
+inline constexpr std::size_t kMaxPickRays = 100'000;
+tl::expected<std::vector<cad::Ray>, http::Response> decode_binary_rays(std::string_view bytes, std::size_t max_rays);
 tl::expected<cad::PinholeCamera, http::Response> decode_camera(const nlohmann::json& j, const std::string& base);
 tl::expected<cad::VisibilityOptions, http::Response> decode_visibility(const nlohmann::json& body);
 

@@ -125,12 +125,20 @@ http::Response CadService::summary(http::Request& req) {
 }
 
 http::Response CadService::pick(http::Request& req) {
-  auto body = service::parse_json_request(req, "cad-pick-request.schema.json");
-  if (!body) return body.error();
+  // Bulk rays may come as binary (DESIGN.md §1: bulk data travels in its own format), which
+  // skips the JSON parse and schema walk that dominate a 10,000-ray JSON request.
+  const bool binary = req.headers.get("content-type") == kBinaryRaysMediaType;
+  tl::expected<std::vector<cad::Ray>, http::Response> rays;
+  if (binary) {
+    rays = decode_binary_rays(req.body, kMaxPickRays);
+  } else {
+    auto body = service::parse_json_request(req, "cad-pick-request.schema.json");
+    if (!body) return body.error();
+    rays = decode_rays((*body)["rays"], "/rays");
+  }
+  if (!rays) return rays.error();
   auto mesh = mesh_of(req);
   if (!mesh) return mesh.error();
-  auto rays = decode_rays((*body)["rays"], "/rays");
-  if (!rays) return rays.error();
   const auto picks = cad::pick(*(*mesh)->scene, (*mesh)->loaded.mesh, *rays);
   return http::json_response(200, encode_picks(picks));
 }
