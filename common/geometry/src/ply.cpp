@@ -1,6 +1,7 @@
 #include "seampath/geometry/ply.hpp"
 
 #include <bit>
+#include <cstdint>
 #include <cstring>
 
 namespace seampath::geom {
@@ -29,6 +30,27 @@ std::string encode_ply(const PointCloud& cloud) {
     for (int k = 0; k < 3; ++k) put_float(out, cloud.points[i][k]);
     if (normals) {
       for (int k = 0; k < 3; ++k) put_float(out, cloud.normals[i][k]);
+    }
+  }
+  return out;
+}
+
+std::string encode_ply(const TriangleMesh& mesh) {
+  std::string out = "ply\nformat binary_little_endian 1.0\ncomment seampath, units mm\nelement vertex ";
+  out += std::to_string(mesh.vertices.size());
+  out += "\nproperty float x\nproperty float y\nproperty float z\nelement face ";
+  out += std::to_string(mesh.triangles.size());
+  out += "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const Vec3& v : mesh.vertices) {
+    for (int k = 0; k < 3; ++k) put_float(out, v[k]);
+  }
+  for (const auto& t : mesh.triangles) {
+    out.push_back(static_cast<char>(3));
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t i = t[k];
+      char bytes[sizeof i];
+      std::memcpy(bytes, &i, sizeof i);
+      out.append(bytes, sizeof i);
     }
   }
   return out;

@@ -7,9 +7,7 @@
 namespace seampath::scan {
 namespace {
 
-bool starts_with_word(std::string_view s, std::string_view w) {
-  return s.substr(0, w.size()) == w;
-}
+bool starts_with_word(std::string_view s, std::string_view w) { return s.substr(0, w.size()) == w; }
 
 // Drops non-finite points, scales to mm, and keeps normals only if all kept ones are usable.
 tl::expected<CloudRead, CloudError> finish(detail::RawCloud raw, CloudFormat format,
@@ -36,9 +34,9 @@ tl::expected<CloudRead, CloudError> finish(detail::RawCloud raw, CloudFormat for
   }
   if (!normals_ok) out.cloud.normals.clear();
   if (out.cloud.points.empty()) {
-    return tl::unexpected(CloudError{CloudErrorKind::no_points,
-                                     "no finite points (" + std::to_string(out.dropped_non_finite) +
-                                         " non-finite dropped)"});
+    return tl::unexpected(CloudError{
+        CloudErrorKind::no_points,
+        "no finite points (" + std::to_string(out.dropped_non_finite) + " non-finite dropped)"});
   }
   return out;
 }

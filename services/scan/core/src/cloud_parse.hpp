@@ -33,10 +33,18 @@ enum class Scalar { i8, u8, i16, u16, i32, u32, f32, f64 };
 
 inline std::size_t scalar_size(Scalar s) {
   switch (s) {
-    case Scalar::i8: case Scalar::u8: return 1;
-    case Scalar::i16: case Scalar::u16: return 2;
-    case Scalar::i32: case Scalar::u32: case Scalar::f32: return 4;
-    case Scalar::f64: return 8;
+    case Scalar::i8:
+    case Scalar::u8:
+      return 1;
+    case Scalar::i16:
+    case Scalar::u16:
+      return 2;
+    case Scalar::i32:
+    case Scalar::u32:
+    case Scalar::f32:
+      return 4;
+    case Scalar::f64:
+      return 8;
   }
   return 0;
 }
@@ -50,16 +58,27 @@ inline double read_scalar(const char* p, Scalar s, bool swap) {
   if (swap) {
     for (std::size_t i = 0; i < n / 2; ++i) std::swap(b[i], b[n - 1 - i]);
   }
-  auto get = [&b](auto v) { std::memcpy(&v, b, sizeof v); return static_cast<double>(v); };
+  auto get = [&b](auto v) {
+    std::memcpy(&v, b, sizeof v);
+    return static_cast<double>(v);
+  };
   switch (s) {
-    case Scalar::i8: return get(std::int8_t{});
-    case Scalar::u8: return get(std::uint8_t{});
-    case Scalar::i16: return get(std::int16_t{});
-    case Scalar::u16: return get(std::uint16_t{});
-    case Scalar::i32: return get(std::int32_t{});
-    case Scalar::u32: return get(std::uint32_t{});
-    case Scalar::f32: return get(float{});
-    case Scalar::f64: return get(double{});
+    case Scalar::i8:
+      return get(std::int8_t{});
+    case Scalar::u8:
+      return get(std::uint8_t{});
+    case Scalar::i16:
+      return get(std::int16_t{});
+    case Scalar::u16:
+      return get(std::uint16_t{});
+    case Scalar::i32:
+      return get(std::int32_t{});
+    case Scalar::u32:
+      return get(std::uint32_t{});
+    case Scalar::f32:
+      return get(float{});
+    case Scalar::f64:
+      return get(double{});
   }
   return 0;
 }

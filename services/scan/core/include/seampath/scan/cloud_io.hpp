@@ -27,9 +27,9 @@ struct CloudError {
 };
 
 struct CloudRead {
-  geom::PointCloud cloud;               // millimetres; normals only when every kept one is finite
-  std::size_t dropped_non_finite = 0;   // points with a NaN/Inf coordinate, not in `cloud`
-  std::size_t declared_points = 0;      // header count (PLY/PCD) or data lines (XYZ)
+  geom::PointCloud cloud;              // millimetres; normals only when every kept one is finite
+  std::size_t dropped_non_finite = 0;  // points with a NaN/Inf coordinate, not in `cloud`
+  std::size_t declared_points = 0;     // header count (PLY/PCD) or data lines (XYZ)
   CloudFormat format = CloudFormat::detect;  // the format actually read
 };
 

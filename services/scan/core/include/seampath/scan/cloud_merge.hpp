@@ -46,13 +46,14 @@ struct PatchReport {
   // T_base_refined_base: the refined pose is correction · T_base_patch. Identity for patch 0,
   // without ICP, or when ICP did not converge (then the given pose is kept).
   Eigen::Isometry3d correction = Eigen::Isometry3d::Identity();
-  bool refined = false;     // ICP ran for this patch
+  bool refined = false;  // ICP ran for this patch
   bool converged = false;
-  double fitness_mm2 = 0;   // ICP mean squared distance of the pairs within max_correspondence
+  double fitness_mm2 = 0;  // ICP mean squared distance of the pairs within max_correspondence
 };
 
 struct MergeResult {
-  geom::PointCloud cloud;  // base frame, mm, with normals
+  // Base frame, mm, with normals. With voxel_mm <= 0 it is the patches' points in patch order.
+  geom::PointCloud cloud;
   std::vector<PatchReport> patches;  // one per input patch, same order
 };
 

@@ -40,4 +40,14 @@ struct SimulatedScan {
 // Throws std::invalid_argument for an invalid calibration (see validate()).
 SimulatedScan simulate(const geom::TriangleMesh& mesh, const Calibration& calib, const SimulationOptions& opt = {});
 
+// True depth at a sub-pixel row of a column: on a plane 1/d is affine in (v, h), so 1/d is
+// interpolated linearly between the two neighbouring pixel centres. NaN where either has no hit
+// or their depths differ by more than max_step_mm (an edge: no plane to interpolate on).
+double true_depth_at(const SimulatedScan& sim, double row, int col, double max_step_mm = 0.5);
+
+// Test scenes: an axis-aligned box (outward-facing triangles) and a quad in the plane x = x0
+// facing +x (towards the scanner), y ∈ [y0, y1], z ∈ [z0, z1].
+geom::TriangleMesh box_mesh(const geom::Vec3& min, const geom::Vec3& max);
+geom::TriangleMesh plane_mesh(double x0, double y0, double y1, double z0, double z1);
+
 }  // namespace seampath::scan

@@ -36,8 +36,16 @@ struct DecodeOptions {
   // neighbour differences (stripes run across the image, so those differences are mostly noise).
   double min_contrast = 20.0;  // in the image's grey levels
   double k_noise = 6.0;
+  // Shape check of each peak: the log-parabola through rows r−1, r, r+1 must predict the samples
+  // at r ± 2 within fit_residual_noise·σ + 1 + fit_residual_rel·peak (grey levels), else the peak
+  // is cut by an edge or merged with another and its centre would be biased.
+  double fit_residual_noise = 3.0;
+  double fit_residual_rel = 0.15;
+  // A peak's fitted σ must lie within [width_ratio, 1/width_ratio] × the median σ of all peaks.
+  double width_ratio = 0.7;
   double link_tolerance_px = 1.5;   // max row jump between a centre and its neighbour column's
   int min_segment_length = 8;       // shorter segments are rejected (noise, glints)
+  int trim_segment_ends = 2;        // centres this close to a segment's end are not triangulated
   int min_link_votes = 5;           // columns that must agree before two segments are stacked
   double neighbour_gap_tolerance = 0.2;  // |gap/pitch − 1| for vertically adjacent stripes
 };
@@ -54,7 +62,7 @@ struct DecodedScan {
   int stripes_found = 0;       // indexed segments
   int segments_rejected = 0;   // ambiguous, conflicting or too short
   int centres_rejected = 0;    // centres on rejected segments
-  int empty_columns = 0;       // columns without any centre
+  int empty_columns = 0;       // columns without any decoded point
   // Organised grid: grid[(n − n_min)·width + col] = index into points, or −1.
   int grid_stripes = 0, grid_width = 0;
   std::vector<std::int32_t> grid;

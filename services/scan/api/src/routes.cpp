@@ -1,0 +1,147 @@
+#include "seampath/scan_api/routes.hpp"
+
+#include <chrono>
+
+#include "seampath/artifacts/error_status.hpp"
+#include "seampath/geometry/json_codec.hpp"
+#include "seampath/geometry/ply.hpp"
+#include "seampath/http/problem.hpp"
+#include "seampath/scan/cloud_io.hpp"
+#include "seampath/scan/cloud_merge.hpp"
+#include "seampath/scan/stripe_decoder.hpp"
+#include "seampath/service/json_request.hpp"
+
+namespace seampath::scan_api {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+http::Response field_problem(std::string pointer, std::string message) {
+  http::Problem p;
+  p.status = 422;
+  p.type = "urn:seampath:problem:validation";
+  p.detail = message + " (at '" + pointer + "')";
+  p.errors.push_back({std::move(pointer), std::move(message)});
+  return http::problem_response(p);
+}
+
+// The one mapping of decode errors to HTTP.
+http::Response problem_for(const scan::DecodeError& e) {
+  switch (e.code) {
+    case scan::DecodeErrorCode::size_mismatch: return field_problem("/calibration/width", e.message);
+    case scan::DecodeErrorCode::bad_calibration: return field_problem("/calibration", e.message);
+    case scan::DecodeErrorCode::unreadable_image: return field_problem("/image", e.message);
+    case scan::DecodeErrorCode::no_stripes: break;
+  }
+  return http::problem_response(422, "No stripes detected: " + e.message);
+}
+
+scan::Calibration decode_calibration(const nlohmann::json& j) {  // shapes checked by the schema
+  scan::Calibration c;
+  c.Ds = j["Ds"], c.Dp = j["Dp"], c.W = j["W"], c.P = j["P"], c.v0 = j["v0"], c.h0 = j["h0"];
+  c.width = j["width"], c.height = j["height"], c.n_min = j["n_min"], c.n_max = j["n_max"];
+  c.depth_range_mm = {j["depth_range_mm"][0].get<double>(), j["depth_range_mm"][1].get<double>()};
+  return c;
+}
+
+// Normals where absent (PCA, oriented towards the sensor), then into the base frame.
+geom::PointCloud finish_cloud(geom::PointCloud cloud, const Eigen::Isometry3d& T_base_sensor) {
+  if (!cloud.has_normals()) scan::estimate_normals(cloud);
+  return geom::transformed(std::move(cloud), T_base_sensor);
+}
+
+class ScanRoutes {
+ public:
+  explicit ScanRoutes(artifacts::ArtifactClient& artifacts) : artifacts_(artifacts) {}
+
+  http::Response decode(http::Request& req) {
+    auto body = service::parse_json_request(req, "scan-decode-request.schema.json");
+    if (!body) return body.error();
+    const scan::Calibration calib = decode_calibration((*body)["calibration"]);
+    if (auto bad = scan::validate(calib)) return field_problem("/calibration" + bad->pointer, bad->message);
+    auto robot = geom::decode_pose_isometry((*body)["robot_pose"], "/robot_pose");
+    if (!robot) return field_problem(robot.error().pointer, robot.error().message);
+    auto hand_eye = geom::decode_pose_isometry((*body)["hand_eye"], "/hand_eye");
+    if (!hand_eye) return field_problem(hand_eye.error().pointer, hand_eye.error().message);
+    auto image_id = artifacts::ArtifactId::parse((*body)["image"].get<std::string>());
+    auto blob = artifacts_.get(*image_id);
+    if (!blob) return artifacts::problem_for(blob.error());
+
+    const auto start = Clock::now();
+    auto image = scan::read_image({reinterpret_cast<const std::uint8_t*>(blob->bytes.data()), blob->bytes.size()});
+    if (!image) return problem_for(image.error());
+    auto decoded = scan::decode(*image, calib);
+    if (!decoded) return problem_for(decoded.error());
+    geom::PointCloud cloud_S;
+    for (const auto& p : decoded->points) cloud_S.points.push_back(p.p_S);
+    // The scanner frame's origin is not the sensor: normals face the camera centre (Dp, 0, Ds).
+    scan::NormalOptions normals;
+    normals.viewpoint = geom::Vec3(calib.Dp, 0, calib.Ds);
+    scan::estimate_normals(cloud_S, normals);
+    const Eigen::Isometry3d T_base_S = *robot * *hand_eye;
+    geom::PointCloud cloud = geom::transformed(std::move(cloud_S), T_base_S);
+    geom::TriangleMesh mesh = geom::transformed(scan::grid_mesh(*decoded, calib), T_base_S);
+    const double total_ms = ms_since(start);
+
+    auto cloud_ref = artifacts_.put(geom::encode_ply(cloud), "application/x-ply");
+    if (!cloud_ref) return artifacts::problem_for(cloud_ref.error());
+    auto mesh_ref = artifacts_.put(geom::encode_ply(mesh), "application/x-ply");
+    if (!mesh_ref) return artifacts::problem_for(mesh_ref.error());
+    nlohmann::json report = {{"stripes_found", decoded->stripes_found},
+                             {"segments_rejected", decoded->segments_rejected},
+                             {"centres_rejected", decoded->centres_rejected},
+                             {"empty_columns", decoded->empty_columns},
+                             {"mesh_triangles", mesh.triangles.size()},
+                             {"timing_ms", {{"centres", decoded->ms_centres},
+                                            {"indexing", decoded->ms_indexing},
+                                            {"triangulation", decoded->ms_triangulation},
+                                            {"total", total_ms}}}};
+    return service::json_ok(200, {{"cloud", cloud_ref->id.str()}, {"mesh", mesh_ref->id.str()},
+                                  {"points", cloud.points.size()}, {"report", std::move(report)}});
+  }
+
+  http::Response cloud(http::Request& req) {
+    auto body = service::parse_json_request(req, "scan-cloud-request.schema.json");
+    if (!body) return body.error();
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    if (body->contains("pose")) {
+      auto decoded = geom::decode_pose_isometry((*body)["pose"], "/pose");
+      if (!decoded) return field_problem(decoded.error().pointer, decoded.error().message);
+      pose = *decoded;
+    }
+    const std::string units = body->value("units", "mm");
+    const double mm_per_unit = units == "m" ? 1000.0 : units == "in" ? 25.4 : 1.0;
+    const std::string fmt = body->value("format", "");
+    const scan::CloudFormat format = fmt == "ply" ? scan::CloudFormat::ply
+                                     : fmt == "pcd" ? scan::CloudFormat::pcd
+                                     : fmt == "xyz" ? scan::CloudFormat::xyz
+                                                    : scan::CloudFormat::detect;
+    auto blob = artifacts_.get(*artifacts::ArtifactId::parse((*body)["cloud"].get<std::string>()));
+    if (!blob) return artifacts::problem_for(blob.error());
+    const auto start = Clock::now();
+    auto read = scan::read_cloud(blob->bytes, format, mm_per_unit);
+    if (!read) return field_problem("/cloud", read.error().message);
+    geom::PointCloud cloud = finish_cloud(std::move(read->cloud), pose);
+    const double total_ms = ms_since(start);
+    auto ref = artifacts_.put(geom::encode_ply(cloud), "application/x-ply");
+    if (!ref) return artifacts::problem_for(ref.error());
+    return service::json_ok(200, {{"cloud", ref->id.str()},
+                                  {"points", cloud.points.size()},
+                                  {"report", {{"dropped_non_finite", read->dropped_non_finite},
+                                              {"timing_ms", {{"total", total_ms}}}}}});
+  }
+
+ private:
+  artifacts::ArtifactClient& artifacts_;
+};
+
+}  // namespace
+
+void add_scan_routes(http::Router& router, artifacts::ArtifactClient& artifacts) {
+  auto routes = std::make_shared<ScanRoutes>(artifacts);
+  router.add(http::Method::post, "/v1/scans/decode", [routes](http::Request& r) { return routes->decode(r); });
+  router.add(http::Method::post, "/v1/scans/cloud", [routes](http::Request& r) { return routes->cloud(r); });
+}
+
+}  // namespace seampath::scan_api

@@ -1,0 +1,185 @@
+// Stripe decoding (DESIGN.md §4): centres → segments → indices → equation 7.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "stripe_internal.hpp"
+
+namespace seampath::scan {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+struct Segment {
+  int count = 0;
+  int lo = 0, hi = -1;  // candidate index interval, intersected over the segment's centres
+  int n = 0;
+  bool indexed = false;
+  int first_col = 0, last_col = 0;
+  float row_min = 1e30f, row_max = -1e30f;
+};
+
+int find_root(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+// Centres of neighbouring columns that are each other's nearest (within the tolerance) are one
+// stripe: the index is constant along a segment.
+std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration& c, double tol) {
+  std::vector<Segment> segs;
+  const int W = static_cast<int>(cc.col_begin.size()) - 1;
+  // Nearest centre of the previous column for each centre of this one, and back: both columns
+  // are sorted by row, so one merge-like sweep each (nearest[k] is an index into the other).
+  std::vector<int> fwd, back;
+  auto nearest_all = [&](int ca, int cb, std::vector<int>& out) {
+    const int a0 = cc.col_begin[ca], a1 = cc.col_begin[ca + 1], b0 = cc.col_begin[cb], b1 = cc.col_begin[cb + 1];
+    out.assign(std::size_t(a1 - a0), -1);
+    if (b0 == b1) return;
+    int j = b0;
+    for (int k = a0; k < a1; ++k) {
+      const float row = cc.centres[k].row;
+      while (j + 1 < b1 && std::abs(cc.centres[j + 1].row - row) <= std::abs(cc.centres[j].row - row)) ++j;
+      out[std::size_t(k - a0)] = j;
+    }
+  };
+  for (int col = 0; col < W; ++col) {
+    if (col > 0) nearest_all(col, col - 1, fwd), nearest_all(col - 1, col, back);
+    for (int k = cc.col_begin[col]; k < cc.col_begin[col + 1]; ++k) {
+      detail::Centre& ce = cc.centres[k];
+      if (col > 0) {
+        const int prev = fwd[std::size_t(k - cc.col_begin[col])];
+        if (prev >= 0 && std::abs(cc.centres[prev].row - ce.row) <= tol &&
+            back[std::size_t(prev - cc.col_begin[col - 1])] == k) {
+          ce.seg = cc.centres[prev].seg;
+        }
+      }
+      if (ce.seg < 0) {
+        ce.seg = static_cast<int>(segs.size());
+        segs.push_back({0, c.n_min, c.n_max, 0, false, col, col});
+      }
+      Segment& s = segs[ce.seg];
+      s.last_col = col, ++s.count;
+      s.row_min = std::min(s.row_min, ce.row), s.row_max = std::max(s.row_max, ce.row);
+    }
+  }
+  // Both ends of candidate_indices(v) fall as v grows, so the intersection of the candidate sets
+  // of a segment's centres is fixed by its top-most and bottom-most centre.
+  for (Segment& s : segs) {
+    s.lo = std::max(s.lo, candidate_indices(c, s.row_min - c.v0).first);
+    s.hi = std::min(s.hi, candidate_indices(c, s.row_max - c.v0).second);
+  }
+  return segs;
+}
+
+// Within a column, stripe n + 1 lies one pitch above stripe n (on a smooth surface). Segment
+// pairs stacked like that in enough columns get the constraint n_upper = n_lower + 1; interval
+// propagation over these constraints resolves whole connected patches from the few segments
+// whose candidates are narrowed (by the depth range or the ends [n_min, n_max] of the pattern).
+// A component with a contradiction is rejected as a whole; what stays ambiguous is rejected.
+void index_segments(const detail::ColumnCentres& cc, std::vector<Segment>& segs, double pitch,
+                    const DecodeOptions& opt) {
+  // Votes per lower segment: a short list of (upper segment, count); almost always one entry.
+  std::vector<std::vector<std::pair<int, int>>> votes(segs.size());
+  const int W = static_cast<int>(cc.col_begin.size()) - 1;
+  for (int col = 0; col < W; ++col) {
+    for (int k = cc.col_begin[col]; k + 1 < cc.col_begin[col + 1]; ++k) {
+      const auto &up = cc.centres[k], &dn = cc.centres[k + 1];
+      if (std::abs((dn.row - up.row) / pitch - 1.0) > opt.neighbour_gap_tolerance) continue;
+      if (segs[up.seg].count < opt.min_segment_length || segs[dn.seg].count < opt.min_segment_length) continue;
+      auto& list = votes[std::size_t(dn.seg)];
+      auto it = std::find_if(list.begin(), list.end(), [&](const auto& v) { return v.first == up.seg; });
+      if (it == list.end()) list.emplace_back(up.seg, 1);
+      else ++it->second;
+    }
+  }
+  std::vector<std::pair<int, int>> edges;  // (lower, upper)
+  for (std::size_t b = 0; b < votes.size(); ++b) {
+    for (const auto& [a, n] : votes[b]) {
+      if (n >= opt.min_link_votes) edges.emplace_back(int(b), a);
+    }
+  }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (auto [b, a] : edges) {
+      Segment &lo = segs[b], &up = segs[a];
+      if (lo.lo > lo.hi || up.lo > up.hi) continue;  // already contradictory: stop spreading
+      const int alo = std::max(up.lo, lo.lo + 1), ahi = std::min(up.hi, lo.hi + 1);
+      const int blo = std::max(lo.lo, alo - 1), bhi = std::min(lo.hi, ahi - 1);
+      if (alo != up.lo || ahi != up.hi || blo != lo.lo || bhi != lo.hi) changed = true;
+      up.lo = alo, up.hi = ahi, lo.lo = blo, lo.hi = bhi;
+    }
+  }
+  std::vector<int> parent(segs.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (auto [b, a] : edges) parent[find_root(parent, a)] = find_root(parent, b);
+  std::vector<char> bad(segs.size(), 0);
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    if (segs[i].lo > segs[i].hi) bad[find_root(parent, int(i))] = 1;
+  }
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    Segment& s = segs[i];
+    s.indexed = s.count >= opt.min_segment_length && !bad[find_root(parent, int(i))] && s.lo == s.hi;
+    s.n = s.lo;
+  }
+}
+
+}  // namespace
+
+tl::expected<DecodedScan, DecodeError> decode(const GreyImage& img, const Calibration& c, const DecodeOptions& opt) {
+  if (auto err = validate(c)) return tl::unexpected(DecodeError{DecodeErrorCode::bad_calibration, err->pointer + ": " + err->message});
+  if (img.width != c.width || img.height != c.height ||
+      img.data.size() != std::size_t(img.width) * std::size_t(img.height)) {
+    return tl::unexpected(DecodeError{DecodeErrorCode::size_mismatch, "image is " + std::to_string(img.width) + "×" +
+                                          std::to_string(img.height) + ", calibration expects " + std::to_string(c.width) +
+                                          "×" + std::to_string(c.height)});
+  }
+  DecodedScan out;
+  const double pitch = c.W / (c.P * c.Dp);
+  auto t0 = Clock::now();
+  const double noise = detail::estimate_noise(img);
+  const double threshold = std::max(opt.min_contrast, opt.k_noise * noise);
+  detail::ColumnCentres cc =
+      detail::find_centres(img, pitch, threshold, opt.fit_residual_noise * noise + 1.0, opt.fit_residual_rel,
+                           opt.width_ratio);
+  out.ms_centres = ms_since(t0);
+
+  t0 = Clock::now();
+  std::vector<Segment> segs = link_segments(cc, c, opt.link_tolerance_px);
+  const bool any = std::any_of(segs.begin(), segs.end(), [&](const Segment& s) { return s.count >= opt.min_segment_length; });
+  if (!any) return tl::unexpected(DecodeError{DecodeErrorCode::no_stripes, "no stripe detected in the image"});
+  index_segments(cc, segs, pitch, opt);
+  for (const Segment& s : segs) {
+    if (s.indexed) ++out.stripes_found;
+    else ++out.segments_rejected, out.centres_rejected += s.count;
+  }
+  out.ms_indexing = ms_since(t0);
+
+  t0 = Clock::now();
+  out.grid_stripes = c.n_max - c.n_min + 1, out.grid_width = c.width;
+  out.grid.assign(std::size_t(out.grid_stripes) * std::size_t(c.width), -1);
+  out.points.reserve(cc.centres.size());
+  for (int col = 0; col < c.width; ++col) {
+    bool any_point = false;
+    for (int k = cc.col_begin[col]; k < cc.col_begin[col + 1]; ++k) {
+      const Segment& s = segs[cc.centres[k].seg];
+      // Segment ends are where a stripe runs into an edge and gets cut: biased centres.
+      if (!s.indexed || col < s.first_col + opt.trim_segment_ends || col > s.last_col - opt.trim_segment_ends) continue;
+      const auto p = triangulate(c, cc.centres[k].row - c.v0, col - c.h0, s.n);
+      if (!p) continue;
+      std::int32_t& cell = out.grid[std::size_t(s.n - c.n_min) * std::size_t(c.width) + std::size_t(col)];
+      cell = cell == -1 ? std::int32_t(out.points.size()) : -2;  // -2: two centres claim one cell
+      out.points.push_back({*p, s.n, cc.centres[k].row, col});
+      any_point = true;
+    }
+    if (!any_point) ++out.empty_columns;
+  }
+  out.ms_triangulation = ms_since(t0);
+  return out;
+}
+
+}  // namespace seampath::scan

@@ -1,0 +1,77 @@
+// Decoder input and output helpers: image reading, grid meshing, transform to the base frame.
+#include <cmath>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "stripe_internal.hpp"
+
+namespace seampath::scan {
+
+GreyImage GreyImage::from_u8(int width, int height, std::span<const std::uint8_t> pixels) {
+  GreyImage g;
+  g.width = width, g.height = height;
+  g.data.assign(pixels.begin(), pixels.end());
+  return g;
+}
+
+tl::expected<GreyImage, DecodeError> read_image(std::span<const std::uint8_t> bytes) {
+  cv::Mat m;
+  try {
+    const cv::Mat buf(1, static_cast<int>(bytes.size()), CV_8U, const_cast<std::uint8_t*>(bytes.data()));
+    m = cv::imdecode(buf, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
+  } catch (const cv::Exception& e) {
+    return tl::unexpected(DecodeError{DecodeErrorCode::unreadable_image, e.what()});
+  }
+  if (m.empty()) return tl::unexpected(DecodeError{DecodeErrorCode::unreadable_image, "not a readable image"});
+  if (m.depth() != CV_8U && m.depth() != CV_16U) {
+    return tl::unexpected(DecodeError{DecodeErrorCode::unreadable_image, "only 8- and 16-bit images are accepted"});
+  }
+  if (m.channels() == 3) cv::cvtColor(m, m, cv::COLOR_BGR2GRAY);
+  else if (m.channels() == 4) cv::cvtColor(m, m, cv::COLOR_BGRA2GRAY);
+  else if (m.channels() != 1) return tl::unexpected(DecodeError{DecodeErrorCode::unreadable_image, "unsupported channel count"});
+  m.convertTo(m, CV_16U);  // 8-bit keeps its values (0–255); the thresholds are in grey levels
+  GreyImage g;
+  g.width = m.cols, g.height = m.rows;
+  g.data.resize(std::size_t(m.cols) * std::size_t(m.rows));
+  for (int r = 0; r < m.rows; ++r) {
+    const auto* row = m.ptr<std::uint16_t>(r);
+    std::copy(row, row + m.cols, g.data.begin() + std::ptrdiff_t(r) * m.cols);
+  }
+  return g;
+}
+
+geom::TriangleMesh grid_mesh(const DecodedScan& scan, const Calibration& c, double max_jump_mm) {
+  geom::TriangleMesh mesh;
+  mesh.vertices.reserve(scan.points.size());
+  for (const auto& p : scan.points) mesh.vertices.push_back(p.p_S);
+  auto cell = [&](int s, int col) { return scan.grid[std::size_t(s) * std::size_t(scan.grid_width) + std::size_t(col)]; };
+  auto depth = [&](int i) { return c.Dp - scan.points[std::size_t(i)].p_S.x(); };
+  // A depth jump between grid neighbours is an occlusion edge or a step, not surface: no bridge.
+  auto add = [&](int a, int b, int d) {
+    if (a < 0 || b < 0 || d < 0) return;
+    const double da = depth(a), db = depth(b), dd = depth(d);
+    if (std::abs(da - db) > max_jump_mm || std::abs(db - dd) > max_jump_mm || std::abs(da - dd) > max_jump_mm) return;
+    mesh.triangles.emplace_back(a, b, d);
+  };
+  for (int s = 0; s + 1 < scan.grid_stripes; ++s) {
+    for (int col = 0; col + 1 < scan.grid_width; ++col) {
+      // Stripe s + 1 lies above stripe s on the image. Corners: lower-left, lower-right, upper-*.
+      const int ll = cell(s, col), lr = cell(s, col + 1), ul = cell(s + 1, col), ur = cell(s + 1, col + 1);
+      add(ll, lr, ul);
+      add(lr, ur, ul);
+    }
+  }
+  geom::update_face_normals(mesh);
+  return mesh;
+}
+
+std::vector<geom::Vec3> to_base(const DecodedScan& scan, const Eigen::Isometry3d& T_base_S) {
+  std::vector<geom::Vec3> out;
+  out.reserve(scan.points.size());
+  for (const auto& p : scan.points) out.push_back(T_base_S * p.p_S);
+  return out;
+}
+
+}  // namespace seampath::scan

@@ -1,0 +1,120 @@
+// Contract of the scan service routes that exist so far (issue 4): cloud ingestion and the
+// decode route's input checks; responses validated against proto-json.
+#include <cstring>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "seampath/artifacts/artifact_client.hpp"
+#include "seampath/scan/simulator.hpp"
+#include "service_test.hpp"
+
+namespace seampath::contract {
+namespace {
+
+class ScanContract : public ServiceTest {
+ protected:
+  ScanContract() : ServiceTest("scan", "--artifacts-dir", {}) {}
+  std::string store(const std::string& bytes, const std::string& type) {
+    auto client = artifacts::open_artifacts_dir(dir_);
+    EXPECT_TRUE(client);
+    auto ref = (*client)->put(bytes, type);
+    EXPECT_TRUE(ref);
+    return ref->id.str();
+  }
+  std::string read_back(const std::string& id) {
+    auto client = artifacts::open_artifacts_dir(dir_);
+    return (*client)->get(*artifacts::ArtifactId::parse(id))->bytes;
+  }
+};
+
+nlohmann::json calibration() {
+  return {{"Ds", 150}, {"Dp", 400}, {"W", 4}, {"P", 1.0 / 1400}, {"v0", 511.5}, {"h0", 639.5},
+          {"width", 1280}, {"height", 1024}, {"n_min", -40}, {"n_max", 40}, {"depth_range_mm", {300, 500}}};
+}
+const nlohmann::json kIdentity = {{"position", {0, 0, 0}}, {"quaternion", {1, 0, 0, 0}}};
+
+TEST_F(ScanContract, XyzCloudInMetresIsPlacedInTheBaseFrameWithNaNsCounted) {
+  // A 5×5 grid on the plane z = 0 (metres), one NaN line; pose shifts it by +100 mm in x.
+  std::string xyz;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) xyz += std::to_string(0.01 * i) + " " + std::to_string(0.01 * j) + " 0\n";
+  xyz += "nan 0 0\n";
+  const std::string id = store(xyz, "text/plain");
+  nlohmann::json body = {{"cloud", id}, {"format", "xyz"}, {"units", "m"},
+                         {"pose", {{"position", {100, 0, 0}}, {"quaternion", {1, 0, 0, 0}}}}};
+  auto r = post("/v1/scans/cloud", body.dump());
+  ASSERT_EQ(r.status, 200u) << r.body;
+  EXPECT_TRUE(matches_schema(r.body, "scan-result.schema.json"));
+  auto out = nlohmann::json::parse(r.body);
+  EXPECT_EQ(out["points"], 25);
+  EXPECT_EQ(out["report"]["dropped_non_finite"], 1);
+  const std::string ply = read_back(out["cloud"]);
+  const std::size_t header = ply.find("end_header\n") + 11;
+  ASSERT_EQ(ply.size() - header, 25u * 6 * sizeof(float));
+  for (std::size_t i = 0; i < 25; ++i) {
+    float v[6];
+    std::memcpy(v, ply.data() + header + i * sizeof v, sizeof v);
+    EXPECT_GE(v[0], 100.0f - 1e-3f);
+    EXPECT_LE(v[0], 140.0f + 1e-3f);  // 0..40 mm + 100 mm
+    EXPECT_NEAR(v[2], 0.0f, 1e-4);
+    EXPECT_NEAR(std::abs(v[5]), 1.0f, 1e-4);  // the plane's normal is ±z
+  }
+}
+
+TEST_F(ScanContract, CloudErrorsAreProblems) {
+  EXPECT_TRUE(is_problem(post("/v1/scans/cloud", nlohmann::json{{"cloud", store("nan nan nan\n", "text/plain")}, {"format", "xyz"}}.dump()), 422));
+  EXPECT_TRUE(is_problem(post("/v1/scans/cloud", nlohmann::json{{"cloud", "sha256:" + std::string(64, 'e')}}.dump()), 404));
+  EXPECT_TRUE(is_problem(post("/v1/scans/cloud", R"({"cloud": 5})"), 422));
+  EXPECT_TRUE(is_problem(post("/v1/scans/cloud", R"({"cloud": )"), 400));
+  EXPECT_TRUE(is_problem(post("/v1/scans/cloud", "{}", "text/plain"), 415));
+}
+
+TEST_F(ScanContract, AllDarkImageHasNoStripes) {
+  cv::Mat dark(1024, 1280, CV_8UC1, cv::Scalar(12));
+  std::vector<unsigned char> png;
+  ASSERT_TRUE(cv::imencode(".png", dark, png));
+  auto r = post("/v1/scans/decode", nlohmann::json{{"image", store(std::string(png.begin(), png.end()), "image/png")},
+                                                   {"calibration", calibration()}, {"robot_pose", kIdentity},
+                                                   {"hand_eye", kIdentity}}.dump());
+  EXPECT_TRUE(is_problem(r, 422));
+  EXPECT_NE(r.body.find("No stripes detected"), std::string::npos) << r.body;
+  cv::Mat small(100, 100, CV_8UC1, cv::Scalar(12));
+  ASSERT_TRUE(cv::imencode(".png", small, png));
+  r = post("/v1/scans/decode", nlohmann::json{{"image", store(std::string(png.begin(), png.end()), "image/png")},
+                                              {"calibration", calibration()}, {"robot_pose", kIdentity},
+                                              {"hand_eye", kIdentity}}.dump());
+  EXPECT_TRUE(is_problem(r, 422));  // size differs from the calibration
+}
+
+TEST_F(ScanContract, DecodeChecksCalibrationPosesAndImageBytes) {
+  const std::string garbage = store(std::string(300, '\x11'), "image/png");
+  auto bad_distance = calibration();
+  bad_distance["Dp"] = 0;
+  auto r = post("/v1/scans/decode", nlohmann::json{{"image", garbage}, {"calibration", bad_distance},
+                                                   {"robot_pose", kIdentity}, {"hand_eye", kIdentity}}.dump());
+  ASSERT_TRUE(is_problem(r, 422));
+  EXPECT_EQ(nlohmann::json::parse(r.body)["errors"][0]["pointer"], "/calibration/Dp");
+
+  auto unimageable = calibration();
+  unimageable["depth_range_mm"] = {10, 20};
+  r = post("/v1/scans/decode", nlohmann::json{{"image", garbage}, {"calibration", unimageable},
+                                              {"robot_pose", kIdentity}, {"hand_eye", kIdentity}}.dump());
+  ASSERT_TRUE(is_problem(r, 422));
+  EXPECT_EQ(nlohmann::json::parse(r.body)["errors"][0]["pointer"], "/calibration/depth_range_mm");
+
+  auto tilted = kIdentity;
+  tilted["quaternion"] = {0.9, 0, 0, 0};
+  r = post("/v1/scans/decode", nlohmann::json{{"image", garbage}, {"calibration", calibration()},
+                                              {"robot_pose", tilted}, {"hand_eye", kIdentity}}.dump());
+  ASSERT_TRUE(is_problem(r, 422));
+  EXPECT_EQ(nlohmann::json::parse(r.body)["errors"][0]["pointer"], "/robot_pose/quaternion");
+
+  r = post("/v1/scans/decode", nlohmann::json{{"image", garbage}, {"calibration", calibration()},
+                                              {"robot_pose", kIdentity}, {"hand_eye", kIdentity}}.dump());
+  ASSERT_TRUE(is_problem(r, 422));  // corrupted image bytes
+  EXPECT_EQ(nlohmann::json::parse(r.body)["errors"][0]["pointer"], "/image");
+}
+
+}  // namespace
+}  // namespace seampath::contract

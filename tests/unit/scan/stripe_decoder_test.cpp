@@ -1,0 +1,192 @@
+// Stripe decoder on simulated images against the simulator's ground truth (issue 4).
+#include "seampath/scan/stripe_decoder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "seampath/scan/simulator.hpp"
+
+namespace {
+
+using namespace seampath::scan;
+using seampath::geom::TriangleMesh;
+using seampath::geom::Vec3;
+
+// The example calibration of scanner_model_test with the pattern narrowed to n ∈ [10, 70], so
+// that both of its ends fall on the image at d ≈ 400 (61 stripes).
+Calibration calib() {
+  Calibration c;
+  c.Ds = 150, c.Dp = 400, c.W = 4, c.P = 1.0 / 1400;
+  c.v0 = 511.5, c.h0 = 639.5, c.width = 1280, c.height = 1024;
+  c.n_min = 10, c.n_max = 70;
+  c.depth_range_mm = {300, 500};
+  return c;
+}
+
+struct Check {
+  int points = 0, misindexed = 0, evaluated = 0;
+  double mean_err = 0, max_err = 0;
+};
+
+// Each decoded point against the truth at its pixel: the light plane there (index) and the true
+// depth on its camera ray (error along the ray, which bounds the distance to the surface).
+Check check(const DecodedScan& dec, const SimulatedScan& sim, const Calibration& c) {
+  Check k;
+  k.points = int(dec.points.size());
+  for (const auto& p : dec.points) {
+    const int r = int(std::lround(p.row));
+    const Vec3& gt = sim.point_S[sim.index(r, p.col)];
+    if (std::isfinite(gt.x()) && std::lround(project(c, gt).n) != p.stripe) ++k.misindexed;
+    const double d_true = true_depth_at(sim, p.row, p.col);
+    if (!std::isfinite(d_true)) continue;
+    const Vec3 dir(-1, (p.col - c.h0) * c.P, -(p.row - c.v0) * c.P);
+    const double err = std::abs((c.Dp - p.p_S.x()) - d_true) * dir.norm();
+    k.mean_err += err, k.max_err = std::max(k.max_err, err), ++k.evaluated;
+  }
+  if (k.evaluated) k.mean_err /= k.evaluated;
+  return k;
+}
+
+TriangleMesh merge(TriangleMesh a, const TriangleMesh& b) {
+  const int base = int(a.vertices.size());
+  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (const auto& t : b.triangles) a.triangles.push_back(t + Eigen::Vector3i::Constant(base));
+  return a;
+}
+
+DecodedScan decode_ok(const SimulatedScan& sim, const Calibration& c) {
+  auto dec = decode(GreyImage::from_u8(sim.width, sim.height, sim.image), c);
+  EXPECT_TRUE(dec) << (dec ? "" : dec.error().message);
+  return dec ? *dec : DecodedScan{};
+}
+
+TEST(StripeDecoder, PlaneAtCalibrationDepth) {
+  const Calibration c = calib();
+  const SimulatedScan sim = simulate(plane_mesh(0, -500, 500, -500, 500), c, {});
+  const DecodedScan dec = decode_ok(sim, c);
+  const Check k = check(dec, sim, c);
+  EXPECT_EQ(k.misindexed, 0);
+  EXPECT_EQ(dec.stripes_found, 61);  // the whole pattern, indexed from its two ends
+  EXPECT_GT(k.points, 61 * 1200);
+  EXPECT_LT(k.mean_err, 0.05);
+  double mean_abs_x = 0;
+  for (const auto& p : dec.points) mean_abs_x += std::abs(p.p_S.x());
+  EXPECT_LT(mean_abs_x / double(dec.points.size()), 0.05);
+  const TriangleMesh mesh = grid_mesh(dec, c, 2.0);
+  EXPECT_GT(mesh.triangles.size(), std::size_t(2 * 60 * 1200));
+}
+
+TEST(StripeDecoder, TiltedBoxWithNoise) {
+  const Calibration c = calib();
+  SimulationOptions o;
+  o.noise_sigma = 2, o.seed = 11;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.rotate(Eigen::AngleAxisd(0.35, Vec3::UnitY()) * Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
+  const TriangleMesh scene = merge(plane_mesh(-40, -500, 500, -500, 500),
+                                   seampath::geom::transformed(box_mesh({-30, -60, -20}, {20, 60, 60}), T));
+  const SimulatedScan sim = simulate(scene, c, o);
+  const DecodedScan dec = decode_ok(sim, c);
+  const Check k = check(dec, sim, c);
+  EXPECT_EQ(k.misindexed, 0);
+  EXPECT_GT(k.points, 20000);
+  EXPECT_LT(k.max_err, 0.2);
+  std::printf("tilted box: %d points, %d stripes, %d segments rejected, mean %.4f max %.4f mm\n", k.points,
+              dec.stripes_found, dec.segments_rejected, k.mean_err, k.max_err);
+}
+
+TEST(StripeDecoder, TiltedBoxBlurredWithNoise) {
+  // With optical blur the same scene keeps every point within 0.25 mm (one point of ~75 000 at
+  // 0.21 mm when this was written): blur widens the stripes and lowers their peaks.
+  const Calibration c = calib();
+  SimulationOptions o;
+  o.noise_sigma = 2, o.seed = 11, o.blur_sigma_px = 0.7;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.rotate(Eigen::AngleAxisd(0.35, Vec3::UnitY()) * Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
+  const TriangleMesh scene = merge(plane_mesh(-40, -500, 500, -500, 500),
+                                   seampath::geom::transformed(box_mesh({-30, -60, -20}, {20, 60, 60}), T));
+  const SimulatedScan sim = simulate(scene, c, o);
+  const DecodedScan dec = decode_ok(sim, c);
+  const Check k = check(dec, sim, c);
+  EXPECT_EQ(k.misindexed, 0);
+  EXPECT_GT(k.points, 20000);
+  EXPECT_LT(k.max_err, 0.25);
+}
+
+TEST(StripeDecoder, TJointWithNoise) {
+  const Calibration c = calib();
+  SimulationOptions o;
+  o.noise_sigma = 2, o.seed = 12;
+  // Flange (front face d = 410) and a web standing 40 mm towards the scanner from it.
+  const TriangleMesh scene = merge(box_mesh({-30, -400, -400}, {-10, 400, 400}), box_mesh({-10, -400, 20}, {30, 400, 28}));
+  const SimulatedScan sim = simulate(scene, c, o);
+  const DecodedScan dec = decode_ok(sim, c);
+  const Check k = check(dec, sim, c);
+  EXPECT_EQ(k.misindexed, 0);
+  EXPECT_GT(k.points, 20000);
+  EXPECT_LT(k.max_err, 0.2);
+  std::printf("T-joint: %d points, %d stripes, %d segments rejected, mean %.4f max %.4f mm\n", k.points,
+              dec.stripes_found, dec.segments_rejected, k.mean_err, k.max_err);
+}
+
+TEST(StripeDecoder, AmbiguousWithoutThePatternEndsIsRejectedNotGuessed) {
+  // A small patch sees only some middle stripes: each peak has many candidates (d ∈ [300, 500])
+  // and no pattern end to anchor the chain, so nothing may be indexed.
+  const Calibration c = calib();
+  const SimulatedScan sim = simulate(plane_mesh(0, -100, 100, 40, 80), c, {});
+  const DecodedScan dec = decode_ok(sim, c);
+  EXPECT_EQ(dec.points.size(), 0u);
+  EXPECT_GT(dec.segments_rejected, 0);
+}
+
+TEST(StripeDecoder, TwoCandidatesResolvedByConnectivityOrRejected) {
+  Calibration c = calib();
+  c.depth_range_mm = {395, 415};  // every peak has two (sometimes three) candidate indices
+  SimulationOptions o;
+  o.noise_sigma = 2;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.rotate(Eigen::AngleAxisd(0.03, Vec3::UnitY()));
+  o.T_S_mesh = T;
+  // A large plane (depth 400–410 mm): stacked stripes up to the pattern's ends fix the indices.
+  const SimulatedScan big = simulate(plane_mesh(-5, -600, 600, -600, 600), c, o);
+  const DecodedScan dec_big = decode_ok(big, c);
+  const Check k_big = check(dec_big, big, c);
+  EXPECT_EQ(k_big.misindexed, 0);
+  EXPECT_GT(k_big.points, 50000);
+  // A small patch shows no pattern end: its peaks stay ambiguous and must be rejected.
+  const SimulatedScan small = simulate(plane_mesh(-5, -150, 150, -40, 40), c, o);
+  const DecodedScan dec_small = decode_ok(small, c);
+  const Check k_small = check(dec_small, small, c);
+  EXPECT_EQ(k_small.misindexed, 0);
+  std::printf("two candidates: large plane %d points (%d stripes), patch %d points, %d segments rejected\n",
+              k_big.points, dec_big.stripes_found, k_small.points, dec_small.segments_rejected);
+}
+
+TEST(StripeDecoder, DarkImageHasNoStripes) {
+  const Calibration c = calib();
+  GreyImage img;
+  img.width = c.width, img.height = c.height;
+  img.data.assign(std::size_t(c.width) * c.height, 12);
+  auto dec = decode(img, c);
+  ASSERT_FALSE(dec);
+  EXPECT_EQ(dec.error().code, DecodeErrorCode::no_stripes);
+}
+
+TEST(StripeDecoder, WrongSizeIsRejected) {
+  const Calibration c = calib();
+  GreyImage img;
+  img.width = 640, img.height = 480;
+  img.data.assign(640 * 480, 0);
+  auto dec = decode(img, c);
+  ASSERT_FALSE(dec);
+  EXPECT_EQ(dec.error().code, DecodeErrorCode::size_mismatch);
+}
+
+TEST(StripeDecoder, GarbageBytesAreUnreadable) {
+  const std::vector<std::uint8_t> bytes = {1, 2, 3, 4, 5, 6, 7, 8};
+  auto img = read_image(bytes);
+  ASSERT_FALSE(img);
+  EXPECT_EQ(img.error().code, DecodeErrorCode::unreadable_image);
+}
+
+}  // namespace
