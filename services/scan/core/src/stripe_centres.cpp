@@ -86,9 +86,10 @@ ColumnCentres find_centres(const GreyImage& img, double pitch_px, double thresho
   // A stripe cut just beside its maximum (shadow or occlusion edge) still fits a parabola, only a
   // narrower one: its width is compared with the median width of all peaks, since all stripes
   // have about the same width on the image.
+  // Every 4th column is plenty for the median and keeps it cheap.
   std::vector<float> vars;
-  for (const auto& col : col_rows) {
-    for (const Peak& p : col) vars.push_back(p.var);
+  for (std::size_t c = 0; c < col_rows.size(); c += 4) {
+    for (const Peak& p : col_rows[c]) vars.push_back(p.var);
   }
   float var_med = 0;
   if (!vars.empty()) {
