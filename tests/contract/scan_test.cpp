@@ -30,7 +30,7 @@ class ScanContract : public ServiceTest {
 
 nlohmann::json calibration() {
   return {{"Ds", 150}, {"Dp", 400}, {"W", 4}, {"P", 1.0 / 1400}, {"v0", 511.5}, {"h0", 639.5},
-          {"width", 1280}, {"height", 1024}, {"n_min", -40}, {"n_max", 40}, {"depth_range_mm", {300, 500}}};
+          {"width", 1280}, {"height", 1024}, {"n_min", 10}, {"n_max", 70}, {"depth_range_mm", {300, 500}}};
 }
 const nlohmann::json kIdentity = {{"position", {0, 0, 0}}, {"quaternion", {1, 0, 0, 0}}};
 
@@ -68,6 +68,47 @@ TEST_F(ScanContract, CloudErrorsAreProblems) {
   EXPECT_TRUE(is_problem(post("/v1/scans/cloud", R"({"cloud": 5})"), 422));
   EXPECT_TRUE(is_problem(post("/v1/scans/cloud", R"({"cloud": )"), 400));
   EXPECT_TRUE(is_problem(post("/v1/scans/cloud", "{}", "text/plain"), 415));
+}
+
+TEST_F(ScanContract, SimulatedPlaneDecodesToThatPlaneInTheBaseFrame) {
+  // The core's simulator renders the plane x = 0 (depth 400 mm) as the scanner sees it, all 61
+  // stripes of [10, 70] on the image (the decoder indexes by the pattern's ends); the image
+  // travels as a PNG artifact; the robot pose moves S by +1000 mm in z, so base z = S z + 1000.
+  const auto c = calibration();
+  scan::Calibration calib;
+  calib.Ds = 150, calib.Dp = 400, calib.W = 4, calib.P = 1.0 / 1400, calib.v0 = 511.5, calib.h0 = 639.5;
+  calib.width = 1280, calib.height = 1024, calib.n_min = 10, calib.n_max = 70, calib.depth_range_mm = {300, 500};
+  scan::SimulationOptions sim_options;
+  sim_options.noise_sigma = 2;
+  const auto sim = scan::simulate(scan::plane_mesh(0, -300, 300, -300, 300), calib, sim_options);
+  cv::Mat image(sim.height, sim.width, CV_8UC1, const_cast<std::uint8_t*>(sim.image.data()));
+  std::vector<unsigned char> png;
+  ASSERT_TRUE(cv::imencode(".png", image, png));
+  const std::string id = store(std::string(png.begin(), png.end()), "image/png");
+  nlohmann::json robot = {{"position", {0, 0, 1000}}, {"quaternion", {1, 0, 0, 0}}};
+  auto r = post("/v1/scans/decode", nlohmann::json{{"image", id}, {"calibration", c}, {"robot_pose", robot},
+                                                   {"hand_eye", kIdentity}}.dump());
+  ASSERT_EQ(r.status, 200u) << r.body;
+  EXPECT_TRUE(matches_schema(r.body, "scan-result.schema.json"));
+  auto out = nlohmann::json::parse(r.body);
+  EXPECT_GT(out["points"].get<int>(), 10000);
+  EXPECT_GT(out["report"]["stripes_found"].get<int>(), 20);
+  EXPECT_GT(out["report"]["mesh_triangles"].get<int>(), 10000);
+  const std::string ply = read_back(out["cloud"]);
+  const std::size_t header = ply.find("end_header\n") + 11;
+  const std::size_t n = (ply.size() - header) / (6 * sizeof(float));
+  ASSERT_EQ(n, out["points"].get<std::size_t>());
+  double sum_abs_x = 0, sum_normal_x = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    float v[6];
+    std::memcpy(v, ply.data() + header + i * sizeof v, sizeof v);
+    sum_abs_x += std::abs(v[0]);
+    EXPECT_LT(std::abs(v[0]), 0.5f);  // on the plane x = 0
+    EXPECT_GT(std::abs(v[3]), 0.98f);  // normal ±x within 11° at noise σ = 2
+    sum_normal_x += std::abs(v[3]);
+  }
+  EXPECT_LT(sum_abs_x / n, 0.05);  // mean error < 0.05 mm (issue 4)
+  EXPECT_GT(sum_normal_x / n, 0.999);
 }
 
 TEST_F(ScanContract, AllDarkImageHasNoStripes) {

@@ -25,7 +25,7 @@ Calibration calib() {
 }
 
 struct Check {
-  int points = 0, misindexed = 0, evaluated = 0;
+  int points = 0, misindexed = 0, evaluated = 0, nearer = 0;  // nearer: d < 405 (on the object)
   double mean_err = 0, max_err = 0;
 };
 
@@ -40,6 +40,7 @@ Check check(const DecodedScan& dec, const SimulatedScan& sim, const Calibration&
     if (std::isfinite(gt.x()) && std::lround(project(c, gt).n) != p.stripe) ++k.misindexed;
     const double d_true = true_depth_at(sim, p.row, p.col);
     if (!std::isfinite(d_true)) continue;
+    if (d_true < 405) ++k.nearer;
     const Vec3 dir(-1, (p.col - c.h0) * c.P, -(p.row - c.v0) * c.P);
     const double err = std::abs((c.Dp - p.p_S.x()) - d_true) * dir.norm();
     k.mean_err += err, k.max_err = std::max(k.max_err, err), ++k.evaluated;
@@ -77,6 +78,10 @@ TEST(StripeDecoder, PlaneAtCalibrationDepth) {
   EXPECT_GT(mesh.triangles.size(), std::size_t(2 * 60 * 1200));
 }
 
+// With d ∈ [300, 500] a stripe has ~20 candidate indices. Background stripes are indexed by
+// stacking up to both ends of the pattern; a stripe on the object that stack does not reach stays
+// ambiguous and must be rejected (at the time of writing: all of them, see the printed counts).
+// What these tests pin: nothing mis-indexed, every accepted point within 0.2 mm.
 TEST(StripeDecoder, TiltedBoxWithNoise) {
   const Calibration c = calib();
   SimulationOptions o;
@@ -91,8 +96,8 @@ TEST(StripeDecoder, TiltedBoxWithNoise) {
   EXPECT_EQ(k.misindexed, 0);
   EXPECT_GT(k.points, 20000);
   EXPECT_LT(k.max_err, 0.2);
-  std::printf("tilted box: %d points, %d stripes, %d segments rejected, mean %.4f max %.4f mm\n", k.points,
-              dec.stripes_found, dec.segments_rejected, k.mean_err, k.max_err);
+  std::printf("tilted box: %d points (%d on the box), %d stripes, %d segments rejected, mean %.4f max %.4f mm\n",
+              k.points, k.nearer, dec.stripes_found, dec.segments_rejected, k.mean_err, k.max_err);
 }
 
 TEST(StripeDecoder, TiltedBoxBlurredWithNoise) {
@@ -118,15 +123,15 @@ TEST(StripeDecoder, TJointWithNoise) {
   SimulationOptions o;
   o.noise_sigma = 2, o.seed = 12;
   // Flange (front face d = 410) and a web standing 40 mm towards the scanner from it.
-  const TriangleMesh scene = merge(box_mesh({-30, -400, -400}, {-10, 400, 400}), box_mesh({-10, -400, 20}, {30, 400, 28}));
+  const TriangleMesh scene = merge(box_mesh({-30, -400, -400}, {-10, 400, 400}), box_mesh({-10, -150, 120}, {25, 150, 128}));
   const SimulatedScan sim = simulate(scene, c, o);
   const DecodedScan dec = decode_ok(sim, c);
   const Check k = check(dec, sim, c);
   EXPECT_EQ(k.misindexed, 0);
   EXPECT_GT(k.points, 20000);
   EXPECT_LT(k.max_err, 0.2);
-  std::printf("T-joint: %d points, %d stripes, %d segments rejected, mean %.4f max %.4f mm\n", k.points,
-              dec.stripes_found, dec.segments_rejected, k.mean_err, k.max_err);
+  std::printf("T-joint: %d points (%d on the web), %d stripes, %d segments rejected, mean %.4f max %.4f mm\n",
+              k.points, k.nearer, dec.stripes_found, dec.segments_rejected, k.mean_err, k.max_err);
 }
 
 TEST(StripeDecoder, AmbiguousWithoutThePatternEndsIsRejectedNotGuessed) {

@@ -75,10 +75,7 @@ class ScanRoutes {
     if (!decoded) return problem_for(decoded.error());
     geom::PointCloud cloud_S;
     for (const auto& p : decoded->points) cloud_S.points.push_back(p.p_S);
-    // The scanner frame's origin is not the sensor: normals face the camera centre (Dp, 0, Ds).
-    scan::NormalOptions normals;
-    normals.viewpoint = geom::Vec3(calib.Dp, 0, calib.Ds);
-    scan::estimate_normals(cloud_S, normals);
+    cloud_S.normals = scan::grid_normals(*decoded, calib);
     const Eigen::Isometry3d T_base_S = *robot * *hand_eye;
     geom::PointCloud cloud = geom::transformed(std::move(cloud_S), T_base_S);
     geom::TriangleMesh mesh = geom::transformed(scan::grid_mesh(*decoded, calib), T_base_S);

@@ -37,6 +37,7 @@ ColumnCentres find_centres(const GreyImage& img, double pitch_px, double thresho
     float row, strength, var;  // var: fitted Gaussian σ² (rows²)
   };
   std::vector<std::vector<Peak>> col_rows(static_cast<std::size_t>(W));
+  for (auto& col : col_rows) col.reserve(static_cast<std::size_t>(H / pitch_px) + 8);  // no regrowth
   const std::uint16_t* base = img.data.data();
   auto at = [&](int r) { return base + static_cast<std::size_t>(r) * W; };
   // Twice the background-subtracted value, 2f − up − dn, is an integer: the logs of the fit come

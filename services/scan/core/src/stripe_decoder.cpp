@@ -21,6 +21,7 @@ struct Segment {
   bool indexed = false;
   int first_col = 0, last_col = 0;
   float row_min = 1e30f, row_max = -1e30f;
+  float last_row = 0, slope = 0;  // row of the last centre, smoothed row step per column
 };
 
 int find_root(std::vector<int>& parent, int i) {
@@ -30,7 +31,7 @@ int find_root(std::vector<int>& parent, int i) {
 
 // Centres of neighbouring columns that are each other's nearest (within the tolerance) are one
 // stripe: the index is constant along a segment.
-std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration& c, double tol) {
+std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration& c, float tol, float pred_tol) {
   std::vector<Segment> segs;
   const int W = static_cast<int>(cc.col_begin.size()) - 1;
   // Nearest centre of the previous column for each centre of this one, and back: both columns
@@ -53,9 +54,14 @@ std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration&
       detail::Centre& ce = cc.centres[k];
       if (col > 0) {
         const int prev = fwd[std::size_t(k - cc.col_begin[col])];
-        if (prev >= 0 && std::abs(cc.centres[prev].row - ce.row) <= tol &&
-            back[std::size_t(prev - cc.col_begin[col - 1])] == k) {
-          ce.seg = cc.centres[prev].seg;
+        // Along a stripe on a smooth surface the row changes smoothly: once a segment has a
+        // slope, the next centre must lie near the extrapolated row (pred_tol). A stripe that
+        // meets another at a depth jump, within a pixel or so by chance, steps off that line.
+        if (prev >= 0 && back[std::size_t(prev - cc.col_begin[col - 1])] == k) {
+          const Segment& ps = segs[std::size_t(cc.centres[prev].seg)];
+          const bool has_slope = ps.count >= 2;
+          const float predicted = cc.centres[prev].row + (has_slope ? ps.slope : 0.0f);
+          if (std::abs(ce.row - predicted) <= (has_slope ? pred_tol : tol)) ce.seg = cc.centres[prev].seg;
         }
       }
       if (ce.seg < 0) {
@@ -63,7 +69,11 @@ std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration&
         segs.push_back({0, c.n_min, c.n_max, 0, false, col, col});
       }
       Segment& s = segs[ce.seg];
-      s.last_col = col, ++s.count;
+      if (s.count > 0) {
+        const float step = ce.row - s.last_row;
+        s.slope = s.count == 1 ? step : 0.5f * (s.slope + step);  // smoothed against centre noise
+      }
+      s.last_col = col, s.last_row = ce.row, ++s.count;
       s.row_min = std::min(s.row_min, ce.row), s.row_max = std::max(s.row_max, ce.row);
     }
   }
@@ -149,7 +159,7 @@ tl::expected<DecodedScan, DecodeError> decode(const GreyImage& img, const Calibr
   out.ms_centres = ms_since(t0);
 
   t0 = Clock::now();
-  std::vector<Segment> segs = link_segments(cc, c, opt.link_tolerance_px);
+  std::vector<Segment> segs = link_segments(cc, c, float(opt.link_tolerance_px), float(opt.link_prediction_tolerance_px));
   const bool any = std::any_of(segs.begin(), segs.end(), [&](const Segment& s) { return s.count >= opt.min_segment_length; });
   if (!any) return tl::unexpected(DecodeError{DecodeErrorCode::no_stripes, "no stripe detected in the image"});
   index_segments(cc, segs, pitch, opt);

@@ -2,6 +2,7 @@
 // Stripe image → points in S (DESIGN.md §4): per-column peak finding with sub-pixel centres,
 // linking into segments across columns, indexing (direct, or by connectivity), equation 7.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -31,9 +32,12 @@ struct DecodeError {
 tl::expected<GreyImage, DecodeError> read_image(std::span<const std::uint8_t> bytes);
 
 struct DecodeOptions {
-  // A peak counts where (value − local background) > max(min_contrast, k_noise·σ), with the
-  // background the minimum over ±1 stripe pitch and σ the image noise estimated from horizontal
-  // neighbour differences (stripes run across the image, so those differences are mostly noise).
+  // Detection, per column: a local maximum counts where (value − local background) >
+  // max(min_contrast, k_noise·σ). The background is the mean of the two samples half a stripe
+  // pitch above and below (between stripes); σ is the image noise, estimated as the median of
+  // horizontal neighbour differences (stripes run across the image, so those are mostly noise).
+  // Centre: 3-point Gaussian fit, i.e. a parabola through ln(value − background) at rows r−1,
+  // r, r+1 (exact for a sampled Gaussian), offset δ = ½(ln f₋ − ln f₊)/(ln f₋ − 2 ln f₀ + ln f₊).
   double min_contrast = 20.0;  // in the image's grey levels
   double k_noise = 6.0;
   // Shape check of each peak: the log-parabola through rows r−1, r, r+1 must predict the samples
@@ -44,6 +48,8 @@ struct DecodeOptions {
   // A peak's fitted σ must lie within [width_ratio, 1/width_ratio] × the median σ of all peaks.
   double width_ratio = 0.7;
   double link_tolerance_px = 1.5;   // max row jump between a centre and its neighbour column's
+  // Once a segment has a slope: max distance of the next centre from the extrapolated row.
+  double link_prediction_tolerance_px = 0.5;
   int min_segment_length = 8;       // shorter segments are rejected (noise, glints)
   int trim_segment_ends = 2;        // centres this close to a segment's end are not triangulated
   int min_link_votes = 5;           // columns that must agree before two segments are stacked
@@ -80,4 +86,12 @@ geom::TriangleMesh grid_mesh(const DecodedScan& scan, const Calibration& calib, 
 // p_base = T_base_S · p_S for every decoded point (T_base_S = robot_pose · hand_eye).
 std::vector<geom::Vec3> to_base(const DecodedScan& scan, const Eigen::Isometry3d& T_base_S);
 
+}  // namespace seampath::scan
+
+namespace seampath::scan {
+// Unit normals in S from the organised grid: the cross product of the along-stripe and the
+// across-stripe neighbour differences, facing the camera centre (Dp, 0, Ds). k-NN PCA fails on
+// stripe data, whose nearest neighbours all lie on one stripe (a line). Points without neighbours
+// both ways get the direction towards the camera.
+std::vector<geom::Vec3> grid_normals(const DecodedScan& scan, const Calibration& calib);
 }  // namespace seampath::scan
