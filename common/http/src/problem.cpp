@@ -53,4 +53,13 @@ Response problem_response(unsigned status, std::string detail, std::vector<Field
   return problem_response(p);
 }
 
+Response field_problem(std::string pointer, std::string message) {
+  Problem p;
+  p.status = 422;
+  p.type = "urn:seampath:problem:validation";
+  p.detail = message + " (at '" + pointer + "')";
+  p.errors.push_back({std::move(pointer), std::move(message)});
+  return problem_response(p);
+}
+
 }  // namespace seampath::http

@@ -37,13 +37,4 @@ http::Response problem_for(const cad::VisibilityError& e) {
   return http::problem_response(422, e.message);
 }
 
-http::Response field_problem(std::string pointer, std::string message) {
-  http::Problem p;
-  p.status = 422;
-  p.type = "urn:seampath:problem:validation";
-  p.detail = message + " (at '" + pointer + "')";
-  p.errors.push_back({std::move(pointer), std::move(message)});
-  return http::problem_response(p);
-}
-
 }  // namespace seampath::cad_api

@@ -6,6 +6,7 @@
 #include "seampath/cad/tool_frames.hpp"
 #include "seampath/cad/visible_surface.hpp"
 #include "seampath/http/message.hpp"
+#include "seampath/http/problem.hpp"
 
 namespace seampath::cad_api {
 
@@ -13,7 +14,6 @@ http::Response problem_for(const cad::LoadError& e);
 // `list` is the request array the index refers to ("/rays" or "/points").
 http::Response problem_for(const cad::PathError& e, std::string_view list);
 http::Response problem_for(const cad::VisibilityError& e);
-// A 422 for one field, e.g. a zero-length ray direction.
-http::Response field_problem(std::string pointer, std::string message);
+using http::field_problem;  // a 422 for one field, e.g. a zero-length ray direction
 
 }  // namespace seampath::cad_api

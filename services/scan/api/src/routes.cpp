@@ -17,14 +17,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-http::Response field_problem(std::string pointer, std::string message) {
-  http::Problem p;
-  p.status = 422;
-  p.type = "urn:seampath:problem:validation";
-  p.detail = message + " (at '" + pointer + "')";
-  p.errors.push_back({std::move(pointer), std::move(message)});
-  return http::problem_response(p);
-}
+using http::field_problem;
 
 // The one mapping of decode errors to HTTP.
 http::Response problem_for(const scan::DecodeError& e) {

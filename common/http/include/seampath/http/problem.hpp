@@ -21,6 +21,9 @@ struct Problem {
 Response problem_response(const Problem& p);
 Response problem_response(unsigned status, std::string detail, std::vector<FieldProblem> errors = {});
 
+// A 422 validation problem naming one field (a JSON Pointer into the request body).
+Response field_problem(std::string pointer, std::string message);
+
 // The standard reason phrase of a status, used as the problem title.
 std::string_view status_title(unsigned status);
 
