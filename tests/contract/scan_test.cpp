@@ -75,9 +75,7 @@ TEST_F(ScanContract, SimulatedPlaneDecodesToThatPlaneInTheBaseFrame) {
   // stripes of [10, 70] on the image (the decoder indexes by the pattern's ends); the image
   // travels as a PNG artifact; the robot pose moves S by +1000 mm in z, so base z = S z + 1000.
   const auto c = calibration();
-  scan::Calibration calib;
-  calib.Ds = 150, calib.Dp = 400, calib.W = 4, calib.P = 1.0 / 1400, calib.v0 = 511.5, calib.h0 = 639.5;
-  calib.width = 1280, calib.height = 1024, calib.n_min = 10, calib.n_max = 70, calib.depth_range_mm = {300, 500};
+  const scan::Calibration calib = scan::example_calibration();  // the same as calibration() in JSON
   scan::SimulationOptions sim_options;
   sim_options.noise_sigma = 2;
   const auto sim = scan::simulate(scan::plane_mesh(0, -300, 300, -300, 300), calib, sim_options);

@@ -14,14 +14,7 @@ using seampath::geom::Vec3;
 
 namespace {
 
-Calibration calib() {  // example calibration, pattern n ∈ [10, 70]: 61 stripes on the image
-  Calibration c;
-  c.Ds = 150, c.Dp = 400, c.W = 4, c.P = 1.0 / 1400;
-  c.v0 = 511.5, c.h0 = 639.5, c.width = 1280, c.height = 1024;
-  c.n_min = 10, c.n_max = 70;
-  c.depth_range_mm = {300, 500};
-  return c;
-}
+Calibration calib() { return example_calibration(); }
 
 SimulatedScan scene(const Calibration& c, double noise, std::uint64_t seed) {
   SimulationOptions o;

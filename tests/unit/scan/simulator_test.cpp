@@ -9,14 +9,7 @@ namespace {
 
 using namespace seampath::scan;
 
-Calibration calib() {
-  Calibration c;
-  c.Ds = 150, c.Dp = 400, c.W = 4, c.P = 1.0 / 1400;
-  c.v0 = 511.5, c.h0 = 639.5, c.width = 1280, c.height = 1024;
-  c.n_min = 10, c.n_max = 70;
-  c.depth_range_mm = {300, 500};
-  return c;
-}
+Calibration calib() { return example_calibration(); }
 
 TEST(Simulator, PlaneHasTrueDepthAndStripesOnTheirRows) {
   Calibration c = calib();

@@ -15,14 +15,7 @@ using seampath::geom::Vec3;
 
 // The example calibration of scanner_model_test with the pattern narrowed to n ∈ [10, 70], so
 // that both of its ends fall on the image at d ≈ 400 (61 stripes).
-Calibration calib() {
-  Calibration c;
-  c.Ds = 150, c.Dp = 400, c.W = 4, c.P = 1.0 / 1400;
-  c.v0 = 511.5, c.h0 = 639.5, c.width = 1280, c.height = 1024;
-  c.n_min = 10, c.n_max = 70;
-  c.depth_range_mm = {300, 500};
-  return c;
-}
+Calibration calib() { return example_calibration(); }
 
 struct Check {
   int points = 0, misindexed = 0, evaluated = 0, nearer = 0;  // nearer: d < 405 (on the object)

@@ -37,4 +37,13 @@ geom::TriangleMesh plane_mesh(double x0, double y0, double y1, double z0, double
   return m;
 }
 
+Calibration example_calibration() {
+  Calibration c;
+  c.Ds = 150, c.Dp = 400, c.W = 4, c.P = 1.0 / 1400;
+  c.v0 = 511.5, c.h0 = 639.5, c.width = 1280, c.height = 1024;
+  c.n_min = 10, c.n_max = 70;
+  c.depth_range_mm = {300, 500};
+  return c;
+}
+
 }  // namespace seampath::scan

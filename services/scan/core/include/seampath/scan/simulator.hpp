@@ -48,6 +48,9 @@ double true_depth_at(const SimulatedScan& sim, double row, int col, double max_s
 // Test scenes: an axis-aligned box (outward-facing triangles) and a quad in the plane x = x0
 // facing +x (towards the scanner), y ∈ [y0, y1], z ∈ [z0, z1].
 geom::TriangleMesh box_mesh(const geom::Vec3& min, const geom::Vec3& max);
+// The example scanner of the tests, benchmarks and demo: Ds 150, Dp 400, W 4 mm, P 1/1400,
+// 1280×1024, stripes n ∈ [10, 70] (all 61 on the image at d ≈ 400), depth range 300–500 mm.
+Calibration example_calibration();
 geom::TriangleMesh plane_mesh(double x0, double y0, double y1, double z0, double z1);
 
 }  // namespace seampath::scan
