@@ -75,15 +75,19 @@ TEST(StripeDecoder, PlaneAtCalibrationDepth) {
 // stacking up to both ends of the pattern; a stripe on the object that stack does not reach stays
 // ambiguous and must be rejected (at the time of writing: all of them, see the printed counts).
 // What these tests pin: nothing mis-indexed, every accepted point within 0.2 mm.
+// A box tilted about y and z in front of a background plane.
+TriangleMesh tilted_box_scene() {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.rotate(Eigen::AngleAxisd(0.35, Vec3::UnitY()) * Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
+  return merge(plane_mesh(-40, -500, 500, -500, 500),
+               seampath::geom::transformed(box_mesh({-30, -60, -20}, {20, 60, 60}), T));
+}
+
 TEST(StripeDecoder, TiltedBoxWithNoise) {
   const Calibration c = calib();
   SimulationOptions o;
   o.noise_sigma = 2, o.seed = 11;
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.rotate(Eigen::AngleAxisd(0.35, Vec3::UnitY()) * Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
-  const TriangleMesh scene = merge(plane_mesh(-40, -500, 500, -500, 500),
-                                   seampath::geom::transformed(box_mesh({-30, -60, -20}, {20, 60, 60}), T));
-  const SimulatedScan sim = simulate(scene, c, o);
+  const SimulatedScan sim = simulate(tilted_box_scene(), c, o);
   const DecodedScan dec = decode_ok(sim, c);
   const Check k = check(dec, sim, c);
   EXPECT_EQ(k.misindexed, 0);
@@ -99,11 +103,7 @@ TEST(StripeDecoder, TiltedBoxBlurredWithNoise) {
   const Calibration c = calib();
   SimulationOptions o;
   o.noise_sigma = 2, o.seed = 11, o.blur_sigma_px = 0.7;
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.rotate(Eigen::AngleAxisd(0.35, Vec3::UnitY()) * Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
-  const TriangleMesh scene = merge(plane_mesh(-40, -500, 500, -500, 500),
-                                   seampath::geom::transformed(box_mesh({-30, -60, -20}, {20, 60, 60}), T));
-  const SimulatedScan sim = simulate(scene, c, o);
+  const SimulatedScan sim = simulate(tilted_box_scene(), c, o);
   const DecodedScan dec = decode_ok(sim, c);
   const Check k = check(dec, sim, c);
   EXPECT_EQ(k.misindexed, 0);
