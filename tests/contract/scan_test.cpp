@@ -109,6 +109,42 @@ TEST_F(ScanContract, SimulatedPlaneDecodesToThatPlaneInTheBaseFrame) {
   EXPECT_GT(sum_normal_x / n, 0.999);
 }
 
+TEST_F(ScanContract, SimulateThenDecodeRecoversThePlane) {
+  // A 600×600 mm square facing the scanner at x = −20 (depth 420 mm), as an ASCII STL; the scan
+  // service renders it, then decodes its own image: every point on x = −20.
+  const std::string stl =
+      "solid q\n facet normal 1 0 0\n  outer loop\n   vertex -20 -300 -300\n   vertex -20 300 -300\n"
+      "   vertex -20 300 300\n  endloop\n endfacet\n facet normal 1 0 0\n  outer loop\n   vertex -20 -300 -300\n"
+      "   vertex -20 300 300\n   vertex -20 -300 300\n  endloop\n endfacet\nendsolid q\n";
+  const std::string mesh = store(stl, "model/stl");
+  auto sim = post("/v1/scans/simulate", nlohmann::json{{"mesh", mesh}, {"calibration", calibration()}, {"robot_pose", kIdentity},
+                                                       {"hand_eye", kIdentity}, {"options", {{"noise_sigma", 2}, {"seed", 3}}}}.dump());
+  ASSERT_EQ(sim.status, 200u) << sim.body;
+  EXPECT_TRUE(matches_schema(sim.body, "scan-simulate-response.schema.json"));
+  const auto images = nlohmann::json::parse(sim.body);
+  EXPECT_GT(images["lit_pixels"].get<int>(), 1000000);  // the square fills the 1280×1024 image
+  auto r = post("/v1/scans/decode", nlohmann::json{{"image", images["image"]}, {"calibration", calibration()},
+                                                   {"robot_pose", kIdentity}, {"hand_eye", kIdentity}}.dump());
+  ASSERT_EQ(r.status, 200u) << r.body;
+  const auto out = nlohmann::json::parse(r.body);
+  EXPECT_GT(out["points"].get<int>(), 10000);
+  const std::string ply = read_back(out["cloud"]);
+  const std::size_t header = ply.find("end_header\n") + 11;
+  const std::size_t n = (ply.size() - header) / (6 * sizeof(float));
+  double sum = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    float v[6];
+    std::memcpy(v, ply.data() + header + i * sizeof v, sizeof v);
+    sum += std::abs(v[0] + 20.0f);
+  }
+  EXPECT_LT(sum / n, 0.05);
+
+  EXPECT_TRUE(is_problem(post("/v1/scans/simulate", nlohmann::json{{"mesh", store("garbage", "model/stl")}, {"calibration", calibration()},
+                                                                  {"robot_pose", kIdentity}, {"hand_eye", kIdentity}}.dump()), 422));
+  EXPECT_TRUE(is_problem(post("/v1/scans/simulate", nlohmann::json{{"mesh", "sha256:" + std::string(64, 'd')}, {"calibration", calibration()},
+                                                                  {"robot_pose", kIdentity}, {"hand_eye", kIdentity}}.dump()), 404));
+}
+
 TEST_F(ScanContract, AllDarkImageHasNoStripes) {
   cv::Mat dark(1024, 1280, CV_8UC1, cv::Scalar(12));
   std::vector<unsigned char> png;

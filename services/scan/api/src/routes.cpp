@@ -1,13 +1,20 @@
 #include "seampath/scan_api/routes.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "seampath/artifacts/error_status.hpp"
 #include "seampath/geometry/json_codec.hpp"
 #include "seampath/geometry/ply.hpp"
 #include "seampath/http/problem.hpp"
+#include "seampath/cad/mesh_loading.hpp"
 #include "seampath/scan/cloud_io.hpp"
 #include "seampath/scan/cloud_merge.hpp"
+#include "seampath/scan/simulator.hpp"
 #include "seampath/scan/stripe_decoder.hpp"
 #include "seampath/service/json_request.hpp"
 
@@ -91,6 +98,60 @@ class ScanRoutes {
                                   {"points", cloud.points.size()}, {"report", std::move(report)}});
   }
 
+  http::Response simulate(http::Request& req) {
+    auto body = service::parse_json_request(req, "scan-simulate-request.schema.json");
+    if (!body) return body.error();
+    const scan::Calibration calib = decode_calibration((*body)["calibration"]);
+    if (auto bad = scan::validate(calib)) return field_problem("/calibration" + bad->pointer, bad->message);
+    Eigen::Isometry3d T_base_mesh = Eigen::Isometry3d::Identity();
+    if (body->contains("mesh_pose")) {
+      auto pose = geom::decode_pose_isometry((*body)["mesh_pose"], "/mesh_pose");
+      if (!pose) return field_problem(pose.error().pointer, pose.error().message);
+      T_base_mesh = *pose;
+    }
+    auto robot = geom::decode_pose_isometry((*body)["robot_pose"], "/robot_pose");
+    if (!robot) return field_problem(robot.error().pointer, robot.error().message);
+    auto hand_eye = geom::decode_pose_isometry((*body)["hand_eye"], "/hand_eye");
+    if (!hand_eye) return field_problem(hand_eye.error().pointer, hand_eye.error().message);
+    auto blob = artifacts_.get(*artifacts::ArtifactId::parse((*body)["mesh"].get<std::string>()));
+    if (!blob) return artifacts::problem_for(blob.error());
+    cad::LoadOptions load;
+    load.units = *cad::parse_units(body->value("units", "mm"));
+    auto mesh = cad::load_mesh(blob->bytes, load);
+    if (!mesh) return field_problem("/mesh", mesh.error().message);
+
+    scan::SimulationOptions options;
+    const auto o = body->value("options", nlohmann::json::object());
+    options.stripe_width_px = o.value("stripe_width_px", options.stripe_width_px);
+    options.amplitude = o.value("amplitude", options.amplitude);
+    options.ambient = o.value("ambient", options.ambient);
+    options.blur_sigma_px = o.value("blur_sigma_px", options.blur_sigma_px);
+    options.noise_sigma = o.value("noise_sigma", options.noise_sigma);
+    options.seed = o.value("seed", options.seed);
+    options.T_S_mesh = (*robot * *hand_eye).inverse() * T_base_mesh;  // S ← base ← mesh
+    options.threads = 0;
+    const scan::SimulatedScan sim = scan::simulate(mesh->mesh, calib, options);
+
+    cv::Mat image(sim.height, sim.width, CV_8UC1, const_cast<std::uint8_t*>(sim.image.data()));
+    cv::Mat depth(sim.height, sim.width, CV_16UC1);
+    std::size_t lit = 0;
+    for (int r = 0; r < sim.height; ++r) {
+      for (int c = 0; c < sim.width; ++c) {
+        const double d = sim.depth[sim.index(r, c)];
+        depth.at<std::uint16_t>(r, c) = std::isfinite(d) ? static_cast<std::uint16_t>(std::clamp(d * 10.0, 1.0, 65535.0)) : 0;
+        lit += sim.lit[sim.index(r, c)];
+      }
+    }
+    std::vector<unsigned char> png, depth_png;
+    cv::imencode(".png", image, png);
+    cv::imencode(".png", depth, depth_png);
+    auto image_ref = artifacts_.put(std::string(png.begin(), png.end()), "image/png");
+    if (!image_ref) return artifacts::problem_for(image_ref.error());
+    auto depth_ref = artifacts_.put(std::string(depth_png.begin(), depth_png.end()), "image/png");
+    if (!depth_ref) return artifacts::problem_for(depth_ref.error());
+    return service::json_ok(200, {{"image", image_ref->id.str()}, {"depth", depth_ref->id.str()}, {"lit_pixels", lit}});
+  }
+
   http::Response cloud(http::Request& req) {
     auto body = service::parse_json_request(req, "scan-cloud-request.schema.json");
     if (!body) return body.error();
@@ -132,6 +193,7 @@ void add_scan_routes(http::Router& router, artifacts::ArtifactClient& artifacts)
   auto routes = std::make_shared<ScanRoutes>(artifacts);
   router.add(http::Method::post, "/v1/scans/decode", [routes](http::Request& r) { return routes->decode(r); });
   router.add(http::Method::post, "/v1/scans/cloud", [routes](http::Request& r) { return routes->cloud(r); });
+  router.add(http::Method::post, "/v1/scans/simulate", [routes](http::Request& r) { return routes->simulate(r); });
 }
 
 }  // namespace seampath::scan_api
