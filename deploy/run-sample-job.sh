@@ -12,7 +12,8 @@
 # (../shared/data/weld_tee/8in10in_tee_01.ply) to the orchestrator's artifact store, fetch it
 # back, check that the returned id is the sha256 of the bytes; then the CAD steps: load it in
 # the cad service (metres → mm), pick two weld points, build their tool frames, and sample the
-# surface visible from above.
+# surface visible from above; then the scan step: simulate the structured-light image of the tee
+# and decode it back into points and a scanned mesh.
 # The welding pipeline (POST /v1/jobs) joins here once the services implement it.
 set -euo pipefail
 
@@ -159,6 +160,20 @@ visible="$(call POST "$cad/v1/meshes/$mesh_id/visible" \
   '{"view": {"orthographic": {"direction": [0, 0, -1]}}, "max_points": 5000, "seed": 1}')"
 echo "visible:   $(jq -c . <<<"$visible")"
 
+step "sample job: the scan step on a simulated structured-light image of the tee (scan service)"
+scan="$SEAMPATH_SCAN_URL"
+# The example scanner of the tests with a narrow working range around the tee's front face
+# (d = 375 mm), so that each stripe peak has at most two candidate indices (DESIGN.md §4).
+calibration='{"Ds":150,"Dp":400,"W":4,"P":0.0007142857142857143,"v0":511.5,"h0":639.5,"width":1280,"height":1024,"n_min":10,"n_max":70,"depth_range_mm":[370,380]}'
+identity='{"position":[0,0,0],"quaternion":[1,0,0,0]}'
+# The tee turned 90° about z (its tube along y) and lifted into the scanner's field of view.
+tee_pose='{"position":[0,-54,40],"quaternion":[0.7071067811865476,0,0,0.7071067811865476]}'
+simulated="$(call POST "$scan/v1/scans/simulate" "{\"mesh\": \"$id\", \"units\": \"m\", \"mesh_pose\": $tee_pose, \"calibration\": $calibration, \"robot_pose\": $identity, \"hand_eye\": $identity, \"options\": {\"noise_sigma\": 2}}")"
+echo "simulated: $(jq -c . <<<"$simulated")"
+decoded="$(call POST "$scan/v1/scans/decode" "{\"image\": $(jq .image <<<"$simulated"), \"calibration\": $calibration, \"robot_pose\": $identity, \"hand_eye\": $identity}")"
+echo "decoded:   $(jq -c . <<<"$decoded")"
+(( $(jq .points <<<"$decoded") > 1000 )) || fail "the simulated tee should decode to thousands of points"
+
 step "outcome"
 echo "services (all healthy):"
 for name in orchestrator cad scan registration export; do
@@ -167,4 +182,5 @@ done
 echo "sample job: artifact $id"
 echo "  $(basename "$sample"): $size bytes, $sample_type; uploaded, fetched back, sha256 and bytes identical"
 echo "cad: mesh $mesh_id, 2 control points with tool frames, $(jq .count <<<"$visible") visible-surface samples ($(jq -r .cloud <<<"$visible"))"
-echo "  (scan, registration, export and jobs land with issues 4-7; the sample job runs what exists)"
+echo "scan: simulated image of the tee decoded to $(jq .points <<<"$decoded") points on $(jq .report.stripes_found <<<"$decoded") stripes ($(jq -r .cloud <<<"$decoded"))"
+echo "  (registration, export and jobs land with issues 5-7; the sample job runs what exists)"
