@@ -40,7 +40,8 @@ struct Server::Impl {
       : config(std::move(c)),
         router(r),
         metrics(m),
-        pool(config.workers ? config.workers : std::max(1u, std::thread::hardware_concurrency())),
+        workers(config.workers ? config.workers : std::max(1u, std::thread::hardware_concurrency())),
+        pool(workers),
         acceptor(ioc),
         signals(ioc, SIGINT, SIGTERM),
         drain_timer(ioc) {}
@@ -48,6 +49,7 @@ struct Server::Impl {
   ServerConfig config;
   const Router& router;
   Metrics& metrics;
+  const unsigned workers;  // handler threads (declared before the pool it sizes)
   asio::io_context ioc;
   asio::thread_pool pool;
   tcp::acceptor acceptor;
@@ -58,9 +60,6 @@ struct Server::Impl {
   std::mutex connections_mutex;
   std::set<std::shared_ptr<Connection>> connections;
 
-  std::size_t worker_count() const {
-    return config.workers ? config.workers : std::max(1u, std::thread::hardware_concurrency());
-  }
 
   awaitable<void> accept_loop();
   awaitable<void> session(std::shared_ptr<Connection> conn);
@@ -181,7 +180,7 @@ awaitable<Response> Server::Impl::serve(Connection& conn, beast::flat_buffer& bu
   if (ec) close = true;  // a sink stopped reading: the handler explains why, the rest is unread
 
   if (!route.options.offload) co_return Router::invoke(route, req);
-  if (pending_jobs.load() >= worker_count() + config.max_queue) {
+  if (pending_jobs.load() >= workers + config.max_queue) {
     Response busy = problem_response(503, "All workers are busy; retry later.");
     busy.headers.set("retry-after", "1");
     co_return busy;

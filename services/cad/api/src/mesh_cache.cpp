@@ -27,8 +27,7 @@ std::optional<MeshKey> parse_mesh_id(std::string_view id) {
   MeshKey key{*artifact, *units, {}};
   if (dash != std::string_view::npos) {
     key.format = std::string(rest.substr(dash + 1));
-    static constexpr std::string_view formats[] = {"stl", "obj", "ply", "gltf", "glb", "off", "3mf"};
-    if (std::find(std::begin(formats), std::end(formats), key.format) == std::end(formats)) return std::nullopt;
+    if (!cad::is_mesh_format(key.format)) return std::nullopt;
   }
   return key;
 }

@@ -81,7 +81,7 @@ tl::expected<MeshKey, http::Response> CadService::key_from_raw(const http::Reque
   }
   std::string format = req.query_param("format") ? std::string(*req.query_param("format"))
                                                  : cad::format_from_media_type(media_type);
-  if (!format.empty() && !parse_mesh_id(std::string(64, '0') + "-mm-" + format)) {
+  if (!format.empty() && !cad::is_mesh_format(format)) {
     return tl::make_unexpected(http::problem_response(415, "Unsupported mesh format '" + format + "'."));
   }
   key.format = std::move(format);

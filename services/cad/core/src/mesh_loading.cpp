@@ -93,7 +93,7 @@ tl::expected<LoadedMesh, LoadError> load_mesh(std::string_view bytes, const Load
   if (format.starts_with('.')) format.erase(0, 1);
   if (format.empty()) {
     format = detect_format(bytes);
-  } else if (std::find(kFormats.begin(), kFormats.end(), format) == kFormats.end()) {
+  } else if (!is_mesh_format(format)) {
     return tl::unexpected(LoadError{LoadErrorCode::unsupported_format, "unsupported mesh format '" + std::string(options.format) + "'"});
   }
   // Bound memory before assimp parses: a binary STL states its triangle count up front.
@@ -136,6 +136,10 @@ std::optional<Units> parse_units(std::string_view text) {
   if (text == "m") return Units::m;
   if (text == "in") return Units::in;
   return std::nullopt;
+}
+
+bool is_mesh_format(std::string_view format) {
+  return std::find(kFormats.begin(), kFormats.end(), format) != kFormats.end();
 }
 
 std::string_view to_string(Units units) {

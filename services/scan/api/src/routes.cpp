@@ -161,8 +161,7 @@ class ScanRoutes {
       if (!decoded) return field_problem(decoded.error().pointer, decoded.error().message);
       pose = *decoded;
     }
-    const std::string units = body->value("units", "mm");
-    const double mm_per_unit = units == "m" ? 1000.0 : units == "in" ? 25.4 : 1.0;
+    const double mm_per_unit = cad::mm_per_unit(*cad::parse_units(body->value("units", "mm")));  // schema: mm, m, in
     const std::string fmt = body->value("format", "");
     const scan::CloudFormat format = fmt == "ply" ? scan::CloudFormat::ply
                                      : fmt == "pcd" ? scan::CloudFormat::pcd

@@ -45,6 +45,8 @@ struct LoadError {
 
 tl::expected<LoadedMesh, LoadError> load_mesh(std::string_view bytes, const LoadOptions& options);
 
+// True for the format names LoadOptions::format takes ("stl", "obj", "ply", "gltf", "glb", "off", "3mf").
+bool is_mesh_format(std::string_view format);
 // "model/stl" → "stl", "model/gltf-binary" → "glb", …; empty when the type names no mesh format.
 std::string format_from_media_type(std::string_view media_type);
 // "mm", "m", "in" (anything else: nullopt); and the factor from those units to mm.
