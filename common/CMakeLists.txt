@@ -4,3 +4,4 @@ add_subdirectory(json)       # seampath_json: JSON Schema validation (valijson),
 add_subdirectory(http)       # seampath_http: Beast server, router, client, metrics
 add_subdirectory(artifacts)  # seampath_artifacts: sha256, blob store, artifact client, LRU cache
 add_subdirectory(service)    # seampath_service: options, shared endpoints, service main loop
+add_subdirectory(imaging)    # seampath_imaging: PNG encoding of images and depth maps (OpenCV)

@@ -1,7 +1,5 @@
 #include "seampath/cad_api/routes.hpp"
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "cad_codec.hpp"
 #include "cad_problems.hpp"
@@ -10,6 +8,7 @@
 #include "seampath/geometry/json_codec.hpp"
 #include "seampath/geometry/ply.hpp"
 #include "seampath/http/problem.hpp"
+#include "seampath/imaging/png.hpp"
 #include "seampath/service/json_request.hpp"
 
 namespace seampath::cad_api {
@@ -54,20 +53,6 @@ http::Response created(const CachedMesh& m) {
   http::Response res = service::json_ok(201, encode_summary(m));
   res.headers.set("location", "/v1/meshes/" + m.key.id());
   return res;
-}
-
-// 16-bit grey PNG, depth in 0.1 mm (0 = no surface), for the HMI.
-std::string depth_png(const cad::DepthImage& depth) {
-  cv::Mat image(depth.height, depth.width, CV_16UC1);
-  for (int r = 0; r < depth.height; ++r) {
-    for (int c = 0; c < depth.width; ++c) {
-      const float d = depth.depth_mm[static_cast<std::size_t>(r) * depth.width + c];
-      image.at<std::uint16_t>(r, c) = std::isfinite(d) ? static_cast<std::uint16_t>(std::clamp(d * 10.0f, 1.0f, 65535.0f)) : 0;
-    }
-  }
-  std::vector<unsigned char> png;
-  cv::imencode(".png", image, png);
-  return std::string(png.begin(), png.end());
 }
 
 }  // namespace
@@ -198,7 +183,8 @@ http::Response CadService::visible(http::Request& req) {
                         {"count", surface->samples.points.size()},
                         {"visible_area_mm2", surface->visible_area_mm2}};
   if (surface->depth) {
-    auto png = artifacts_.put(depth_png(*surface->depth), "image/png");
+    const auto& depth = *surface->depth;
+    auto png = artifacts_.put(imaging::encode_depth_png(depth.width, depth.height, std::span<const float>(depth.depth_mm)), "image/png");
     if (!png) return artifacts::problem_for(png.error());
     out["depth_image"] = png->id.str();
   }

@@ -4,13 +4,11 @@
 #include <chrono>
 #include <cmath>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-
 #include "seampath/artifacts/error_status.hpp"
 #include "seampath/geometry/json_codec.hpp"
 #include "seampath/geometry/ply.hpp"
 #include "seampath/http/problem.hpp"
+#include "seampath/imaging/png.hpp"
 #include "seampath/cad/mesh_loading.hpp"
 #include "seampath/scan/cloud_io.hpp"
 #include "seampath/scan/cloud_merge.hpp"
@@ -132,22 +130,13 @@ class ScanRoutes {
     options.threads = 0;
     const scan::SimulatedScan sim = scan::simulate(mesh->mesh, calib, options);
 
-    cv::Mat image(sim.height, sim.width, CV_8UC1, const_cast<std::uint8_t*>(sim.image.data()));
-    cv::Mat depth(sim.height, sim.width, CV_16UC1);
     std::size_t lit = 0;
-    for (int r = 0; r < sim.height; ++r) {
-      for (int c = 0; c < sim.width; ++c) {
-        const double d = sim.depth[sim.index(r, c)];
-        depth.at<std::uint16_t>(r, c) = std::isfinite(d) ? static_cast<std::uint16_t>(std::clamp(d * 10.0, 1.0, 65535.0)) : 0;
-        lit += sim.lit[sim.index(r, c)];
-      }
-    }
-    std::vector<unsigned char> png, depth_png;
-    cv::imencode(".png", image, png);
-    cv::imencode(".png", depth, depth_png);
-    auto image_ref = artifacts_.put(std::string(png.begin(), png.end()), "image/png");
+    for (std::uint8_t l : sim.lit) lit += l;
+    const std::string png = imaging::encode_grey8_png(sim.width, sim.height, sim.image);
+    const std::string depth_png = imaging::encode_depth_png(sim.width, sim.height, std::span<const double>(sim.depth));
+    auto image_ref = artifacts_.put(png, "image/png");
     if (!image_ref) return artifacts::problem_for(image_ref.error());
-    auto depth_ref = artifacts_.put(std::string(depth_png.begin(), depth_png.end()), "image/png");
+    auto depth_ref = artifacts_.put(depth_png, "image/png");
     if (!depth_ref) return artifacts::problem_for(depth_ref.error());
     return service::json_ok(200, {{"image", image_ref->id.str()}, {"depth", depth_ref->id.str()}, {"lit_pixels", lit}});
   }

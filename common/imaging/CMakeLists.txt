@@ -1,0 +1,3 @@
+seampath_library(seampath_imaging
+  SOURCES src/png.cpp
+  PRIVATE_DEPS opencv_core opencv_imgcodecs)
