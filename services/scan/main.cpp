@@ -1,11 +1,20 @@
-// seampath-scan: stripe decoding and cloud ingestion (DESIGN.md §5, default port 8082).
+// seampath-scan: stripe decoding, cloud ingestion, merge and simulation (DESIGN.md §5, port 8082).
 #include "seampath/scan_api/routes.hpp"
 #include "seampath/service/compute_service.hpp"
 
+namespace po = boost::program_options;
+
 int main(int argc, char** argv) {
+  seampath::service::ComputeOptions extra = [](po::options_description& desc) {
+    const seampath::scan_api::ScanLimits d;
+    desc.add_options()
+      ("max-merge-patches", po::value<std::size_t>()->default_value(d.max_merge_patches), "most patches in one merge request");
+  };
   return seampath::service::run_compute_service(
-      argc, argv, "scan", 8082, {},
+      argc, argv, "scan", 8082, extra,
       [](seampath::service::ServiceContext& ctx, seampath::artifacts::ArtifactClient& artifacts) {
-        seampath::scan_api::add_scan_routes(ctx.router, artifacts);
+        seampath::scan_api::ScanLimits limits;
+        limits.max_merge_patches = ctx.options["max-merge-patches"].as<std::size_t>();
+        seampath::scan_api::add_scan_routes(ctx.router, artifacts, limits);
       });
 }

@@ -1,32 +1,15 @@
-// Contract of the scan service routes that exist so far (issue 4): cloud ingestion and the
-// decode route's input checks; responses validated against proto-json.
+// Contract of the scan service's decode, cloud and simulate routes (issue 4) and their input
+// checks; responses validated against proto-json. The merge route: scan_merge_test.cpp.
 #include <cstring>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "seampath/artifacts/artifact_client.hpp"
+#include "scan_fixture.hpp"
 #include "seampath/scan/simulator.hpp"
-#include "service_test.hpp"
 
 namespace seampath::contract {
 namespace {
-
-class ScanContract : public ServiceTest {
- protected:
-  ScanContract() : ServiceTest("scan", "--artifacts-dir", {}) {}
-  std::string store(const std::string& bytes, const std::string& type) {
-    auto client = artifacts::open_artifacts_dir(dir_);
-    EXPECT_TRUE(client);
-    auto ref = (*client)->put(bytes, type);
-    EXPECT_TRUE(ref);
-    return ref->id.str();
-  }
-  std::string read_back(const std::string& id) {
-    auto client = artifacts::open_artifacts_dir(dir_);
-    return (*client)->get(*artifacts::ArtifactId::parse(id))->bytes;
-  }
-};
 
 nlohmann::json calibration() {
   return {{"Ds", 150}, {"Dp", 400}, {"W", 4}, {"P", 1.0 / 1400}, {"v0", 511.5}, {"h0", 639.5},

@@ -1,16 +1,16 @@
 #include "seampath/scan_api/routes.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
+#include "merge_route.hpp"
+#include "request_helpers.hpp"
 #include "seampath/artifacts/error_status.hpp"
 #include "seampath/geometry/json_codec.hpp"
 #include "seampath/geometry/ply.hpp"
 #include "seampath/http/problem.hpp"
 #include "seampath/imaging/png.hpp"
 #include "seampath/cad/mesh_loading.hpp"
-#include "seampath/scan/cloud_io.hpp"
 #include "seampath/scan/cloud_merge.hpp"
 #include "seampath/scan/simulator.hpp"
 #include "seampath/scan/stripe_decoder.hpp"
@@ -18,9 +18,6 @@
 
 namespace seampath::scan_api {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 using http::field_problem;
 
@@ -144,24 +141,12 @@ class ScanRoutes {
   http::Response cloud(http::Request& req) {
     auto body = service::parse_json_request(req, "scan-cloud-request.schema.json");
     if (!body) return body.error();
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    if (body->contains("pose")) {
-      auto decoded = geom::decode_pose_isometry((*body)["pose"], "/pose");
-      if (!decoded) return field_problem(decoded.error().pointer, decoded.error().message);
-      pose = *decoded;
-    }
-    const double mm_per_unit = cad::mm_per_unit(*cad::parse_units(body->value("units", "mm")));  // schema: mm, m, in
-    const std::string fmt = body->value("format", "");
-    const scan::CloudFormat format = fmt == "ply" ? scan::CloudFormat::ply
-                                     : fmt == "pcd" ? scan::CloudFormat::pcd
-                                     : fmt == "xyz" ? scan::CloudFormat::xyz
-                                                    : scan::CloudFormat::detect;
-    auto blob = artifacts_.get(*artifacts::ArtifactId::parse((*body)["cloud"].get<std::string>()));
-    if (!blob) return artifacts::problem_for(blob.error());
+    auto pose = optional_pose(*body, "pose", "");
+    if (!pose) return pose.error();
     const auto start = Clock::now();
-    auto read = scan::read_cloud(blob->bytes, format, mm_per_unit);
-    if (!read) return field_problem("/cloud", read.error().message);
-    geom::PointCloud cloud = finish_cloud(std::move(read->cloud), pose);
+    auto read = read_cloud_input(artifacts_, *body, "");
+    if (!read) return read.error();
+    geom::PointCloud cloud = finish_cloud(std::move(read->cloud), *pose);
     const double total_ms = ms_since(start);
     auto ref = artifacts_.put(geom::encode_ply(cloud), "application/x-ply");
     if (!ref) return artifacts::problem_for(ref.error());
@@ -177,10 +162,12 @@ class ScanRoutes {
 
 }  // namespace
 
-void add_scan_routes(http::Router& router, artifacts::ArtifactClient& artifacts) {
+void add_scan_routes(http::Router& router, artifacts::ArtifactClient& artifacts, const ScanLimits& limits) {
   auto routes = std::make_shared<ScanRoutes>(artifacts);
   router.add(http::Method::post, "/v1/scans/decode", [routes](http::Request& r) { return routes->decode(r); });
   router.add(http::Method::post, "/v1/scans/cloud", [routes](http::Request& r) { return routes->cloud(r); });
+  router.add(http::Method::post, "/v1/scans/merge",
+             [&artifacts, limits](http::Request& r) { return merge_patches(r, artifacts, limits); });
   router.add(http::Method::post, "/v1/scans/simulate", [routes](http::Request& r) { return routes->simulate(r); });
 }
 

@@ -1,0 +1,40 @@
+#include "request_helpers.hpp"
+
+#include "seampath/artifacts/error_status.hpp"
+#include "seampath/cad/mesh_loading.hpp"
+#include "seampath/geometry/json_codec.hpp"
+#include "seampath/http/problem.hpp"
+
+namespace seampath::scan_api {
+namespace {
+
+scan::CloudFormat cloud_format(const std::string& name) {  // the schema allows these three
+  if (name == "ply") return scan::CloudFormat::ply;
+  if (name == "pcd") return scan::CloudFormat::pcd;
+  if (name == "xyz") return scan::CloudFormat::xyz;
+  return scan::CloudFormat::detect;
+}
+
+}  // namespace
+
+tl::expected<Eigen::Isometry3d, http::Response> optional_pose(const nlohmann::json& spec,
+                                                              const std::string& key,
+                                                              const std::string& at) {
+  if (!spec.contains(key)) return Eigen::Isometry3d::Identity();
+  auto pose = geom::decode_pose_isometry(spec[key], at + "/" + key);
+  if (!pose) return tl::unexpected(http::field_problem(pose.error().pointer, pose.error().message));
+  return *pose;
+}
+
+tl::expected<scan::CloudRead, http::Response> read_cloud_input(artifacts::ArtifactClient& artifacts,
+                                                               const nlohmann::json& spec,
+                                                               const std::string& at) {
+  const double mm_per_unit = cad::mm_per_unit(*cad::parse_units(spec.value("units", "mm")));  // schema: mm, m, in
+  auto blob = artifacts.get(*artifacts::ArtifactId::parse(spec["cloud"].get<std::string>()));  // schema: an id
+  if (!blob) return tl::unexpected(artifacts::problem_for(blob.error()));
+  auto read = scan::read_cloud(blob->bytes, cloud_format(spec.value("format", "")), mm_per_unit);
+  if (!read) return tl::unexpected(http::field_problem(at + "/cloud", read.error().message));
+  return std::move(*read);
+}
+
+}  // namespace seampath::scan_api

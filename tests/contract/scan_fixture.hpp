@@ -1,0 +1,37 @@
+#pragma once
+// The scan service on an ephemeral port with a private artifact directory, plus helpers that put
+// inputs into that directory and read outputs back, and a PLY body reader for the outputs.
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "seampath/artifacts/artifact_client.hpp"
+#include "service_test.hpp"
+
+namespace seampath::contract {
+
+class ScanContract : public ServiceTest {
+ protected:
+  ScanContract() : ServiceTest("scan", "--artifacts-dir", {}) {}
+  std::string store(const std::string& bytes, const std::string& type) {
+    auto client = artifacts::open_artifacts_dir(dir_);
+    EXPECT_TRUE(client);
+    auto ref = (*client)->put(bytes, type);
+    EXPECT_TRUE(ref);
+    return ref->id.str();
+  }
+  std::string read_back(const std::string& id) {
+    auto client = artifacts::open_artifacts_dir(dir_);
+    return (*client)->get(*artifacts::ArtifactId::parse(id))->bytes;
+  }
+};
+
+// The vertices of a binary PLY whose vertex properties are all float32 (`floats` per vertex).
+inline std::vector<std::vector<float>> ply_float_rows(const std::string& ply, std::size_t floats) {
+  const std::size_t header = ply.find("end_header\n") + 11;
+  std::vector<std::vector<float>> rows((ply.size() - header) / (floats * sizeof(float)), std::vector<float>(floats));
+  for (std::size_t i = 0; i < rows.size(); ++i) std::memcpy(rows[i].data(), ply.data() + header + i * floats * sizeof(float), floats * sizeof(float));
+  return rows;
+}
+
+}  // namespace seampath::contract
