@@ -4,6 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <string_view>
 #include <vector>
 
 #include "seampath/scan/simulator.hpp"
@@ -42,8 +45,30 @@ double true_centre(const SimulatedScan& s, const Calibration& c, double row, int
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
   const Calibration c = calib();
+  // --repeat N: only decode the noise-2 image N times (for a profiler), print nothing else.
+  if (argc == 3 && std::string_view(argv[1]) == "--repeat") {
+    const SimulatedScan s = scene(c, 2.0, 42);
+    const GreyImage img = GreyImage::from_u8(s.width, s.height, s.image);
+    // Thread CPU time as well as wall time: the former is steadier on a shared machine.
+    auto cpu_ms = [] {
+      timespec ts{};
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+      return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+    };
+    std::vector<double> ms, cpu;
+    for (int i = 0, n = std::max(1, std::atoi(argv[2])); i < n; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const double c0 = cpu_ms();
+      const bool ok = decode(img, c).has_value();
+      cpu.push_back(cpu_ms() - c0);
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      if (!ok && !std::getenv("SEAMPATH_BENCH_IGNORE_ERRORS")) return 1;
+    }
+    std::printf("decode: median %.3f ms wall, %.3f ms thread CPU, of %zu\n", median(ms), median(cpu), ms.size());
+    return 0;
+  }
   for (double noise : {0.0, 2.0, 5.0, 10.0}) {
     const SimulatedScan s = scene(c, noise, 42);
     const GreyImage img = GreyImage::from_u8(s.width, s.height, s.image);

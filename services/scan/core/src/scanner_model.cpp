@@ -39,13 +39,6 @@ ImagePoint project(const Calibration& c, const geom::Vec3& p) {
   return {(c.Ds - p.z()) / (c.P * d), p.y() / (c.P * d), p.z() * c.Dp / (c.W * d)};
 }
 
-std::optional<geom::Vec3> triangulate(const Calibration& c, double v, double h, double n) {
-  const double denom = v * c.P * c.Dp + c.W * n;  // eq. 7
-  if (std::abs(denom) < 1e-15) return std::nullopt;
-  const double k = c.Ds / denom;
-  return geom::Vec3(c.Dp - c.Dp * k, h * c.P * c.Dp * k, c.W * n * k);
-}
-
 double stripe_row(const Calibration& c, double n, double depth_mm) {
   return c.Ds / (c.P * depth_mm) - c.W * n / (c.P * c.Dp);
 }

@@ -151,10 +151,11 @@ tl::expected<DecodedScan, DecodeError> decode(const GreyImage& img, const Calibr
   DecodedScan out;
   const double pitch = c.W / (c.P * c.Dp);
   auto t0 = Clock::now();
-  const double noise = detail::estimate_noise(img);
+  const int max_val = std::max(1, img.max_level);
+  const double noise = detail::estimate_noise(img, max_val);
   const double threshold = std::max(opt.min_contrast, opt.k_noise * noise);
   detail::ColumnCentres cc =
-      detail::find_centres(img, pitch, threshold, opt.fit_residual_noise * noise + 1.0, opt.fit_residual_rel,
+      detail::find_centres(img, max_val, pitch, threshold, opt.fit_residual_noise * noise + 1.0, opt.fit_residual_rel,
                            opt.width_ratio);
   out.ms_centres = ms_since(t0);
 

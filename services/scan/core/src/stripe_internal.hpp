@@ -20,13 +20,14 @@ struct ColumnCentres {
 };
 
 // Robust noise σ of the image from horizontal neighbour differences (MAD · 1.4826 / √2).
-double estimate_noise(const GreyImage& img);
+// max_val: an upper bound of the pixel values (GreyImage::max_level).
+double estimate_noise(const GreyImage& img, int max_val);
 
 // Peaks per column above the adaptive threshold, with 3-point Gaussian (log-parabola) centres;
 // a peak whose fit mispredicts the samples at ±2 rows by more than residual_abs + residual_rel·peak
 // is dropped, and so is one whose fitted σ is off the median σ of all peaks by more than a factor
 // 1/width_ratio (width_ratio in (0, 1]).
-ColumnCentres find_centres(const GreyImage& img, double pitch_px, double threshold, double residual_abs,
+ColumnCentres find_centres(const GreyImage& img, int max_val, double pitch_px, double threshold, double residual_abs,
                            double residual_rel, double width_ratio);
 
 }  // namespace seampath::scan::detail

@@ -11,7 +11,7 @@ namespace seampath::scan {
 
 GreyImage GreyImage::from_u8(int width, int height, std::span<const std::uint8_t> pixels) {
   GreyImage g;
-  g.width = width, g.height = height;
+  g.width = width, g.height = height, g.max_level = 255;
   g.data.assign(pixels.begin(), pixels.end());
   return g;
 }
@@ -31,8 +31,15 @@ tl::expected<GreyImage, DecodeError> read_image(std::span<const std::uint8_t> by
   if (m.channels() == 3) cv::cvtColor(m, m, cv::COLOR_BGR2GRAY);
   else if (m.channels() == 4) cv::cvtColor(m, m, cv::COLOR_BGRA2GRAY);
   else if (m.channels() != 1) return tl::unexpected(DecodeError{DecodeErrorCode::unreadable_image, "unsupported channel count"});
-  m.convertTo(m, CV_16U);  // 8-bit keeps its values (0–255); the thresholds are in grey levels
   GreyImage g;
+  if (m.depth() == CV_8U) {
+    g.max_level = 255;
+  } else {
+    double lo = 0, hi = 0;
+    cv::minMaxLoc(m, &lo, &hi);
+    g.max_level = static_cast<int>(hi);
+  }
+  m.convertTo(m, CV_16U);  // 8-bit keeps its values (0–255); the thresholds are in grey levels
   g.width = m.cols, g.height = m.rows;
   g.data.resize(std::size_t(m.cols) * std::size_t(m.rows));
   for (int r = 0; r < m.rows; ++r) {

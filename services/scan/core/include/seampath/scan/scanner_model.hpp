@@ -4,6 +4,7 @@
 // plane x = 0. Light plane n holds the projector centre and the line z = W·n on that plane.
 // Pixel (r, c): v = r − v0, h = c − h0; P = pixel size / focal length.
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -40,7 +41,13 @@ struct ImagePoint {
 ImagePoint project(const Calibration& c, const geom::Vec3& p_S);
 
 // Equation 7: the point in S seen at (v, h) on stripe n. nullopt where v·P·Dp + W·n = 0.
-std::optional<geom::Vec3> triangulate(const Calibration& c, double v, double h, double n);
+// Inline: the decoder calls it once per centre.
+inline std::optional<geom::Vec3> triangulate(const Calibration& c, double v, double h, double n) {
+  const double denom = v * c.P * c.Dp + c.W * n;
+  if (std::abs(denom) < 1e-15) return std::nullopt;
+  const double k = c.Ds / denom;
+  return geom::Vec3(c.Dp - c.Dp * k, h * c.P * c.Dp * k, c.W * n * k);
+}
 
 // On the image, stripe n lies at v = Ds/(P·d) − W·n/(P·Dp): the row of stripe n at depth d, and
 // the stripe indices a peak at row v can have within the working depth range.

@@ -19,6 +19,9 @@ namespace seampath::scan {
 struct GreyImage {
   int width = 0, height = 0;
   std::vector<std::uint16_t> data;
+  // An upper bound of the values in data (255 for 8-bit sources, the image's maximum for 16-bit
+  // ones): sizes the decoder's lookup tables, so that it need not scan the image for it.
+  int max_level = 65535;
   static GreyImage from_u8(int width, int height, std::span<const std::uint8_t> pixels);
 };
 
