@@ -72,9 +72,12 @@ TEST(StripeDecoder, PlaneAtCalibrationDepth) {
 }
 
 // With d ∈ [300, 500] a stripe has ~20 candidate indices. Background stripes are indexed by
-// stacking up to both ends of the pattern; a stripe on the object that stack does not reach stays
-// ambiguous and must be rejected (at the time of writing: all of them, see the printed counts).
-// What these tests pin: nothing mis-indexed, every accepted point within 0.2 mm.
+// stacking up to both ends of the pattern. The box below floats 10 mm in front of the plane and the
+// web of the square-on T-joint is cut off from the flange by a depth jump and by the shadow beside
+// it, so no stripe connects them to an indexed one: their stripes are ambiguous and must be
+// rejected (the printed counts show 0 points on them). What these tests pin: nothing
+// mis-indexed, every accepted point within 0.2 mm. TJointSeenAtFortyFiveDegrees is the scan
+// pose a weld seam is scanned in, where every stripe crosses the joint and all of it decodes.
 // A box tilted about y and z in front of a background plane.
 TriangleMesh tilted_box_scene() {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -125,6 +128,43 @@ TEST(StripeDecoder, TJointWithNoise) {
   EXPECT_LT(k.max_err, 0.2);
   std::printf("T-joint: %d points (%d on the web), %d stripes, %d segments rejected, mean %.4f max %.4f mm\n",
               k.points, k.nearer, dec.stripes_found, dec.segments_rejected, k.mean_err, k.max_err);
+}
+
+TriangleMesh quad_mesh(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  TriangleMesh m;
+  m.vertices = {a, b, c, d};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  seampath::geom::update_face_normals(m);
+  return m;
+}
+
+// A T-joint as a weld scanner sees it: turned 45° about the joint line, so that the flange and
+// the web both face the scanner and every stripe runs from one plate across the joint onto the
+// other (the joint line is vertical on the image). Crease at y = 0, d = 450; the plates rise
+// 45° towards the scanner to d = 300 at |y| = 150.
+TEST(StripeDecoder, TJointSeenAtFortyFiveDegrees) {
+  const Calibration c = calib();
+  SimulationOptions o;
+  o.noise_sigma = 2, o.seed = 13;
+  const TriangleMesh scene = merge(quad_mesh({-50, 0, -600}, {-50, 0, 600}, {100, -150, 600}, {100, -150, -600}),
+                                   quad_mesh({-50, 0, -600}, {100, 150, -600}, {100, 150, 600}, {-50, 0, 600}));
+  const SimulatedScan sim = simulate(scene, c, o);
+  const DecodedScan dec = decode_ok(sim, c);
+  const Check k = check(dec, sim, c);
+  int flange = 0, web = 0, at_joint = 0;
+  for (const auto& p : dec.points) {
+    const double y = p.p_S.y();
+    flange += y < -5, web += y > 5, at_joint += std::abs(y) < 3;
+  }
+  std::printf("T-joint at 45°: %d points (flange %d, web %d, within 3 mm of the joint %d), %d stripes, "
+              "%d segments rejected, mean %.4f max %.4f mm\n",
+              k.points, flange, web, at_joint, dec.stripes_found, dec.segments_rejected, k.mean_err, k.max_err);
+  EXPECT_EQ(k.misindexed, 0);
+  EXPECT_LT(k.max_err, 0.2);
+  EXPECT_GT(flange, 20000);
+  EXPECT_GT(web, 20000);
+  // The weld seam itself: each of the ~40 stripes crossing the joint leaves points beside it.
+  EXPECT_GT(at_joint, 40 * 10);
 }
 
 TEST(StripeDecoder, AmbiguousWithoutThePatternEndsIsRejectedNotGuessed) {
