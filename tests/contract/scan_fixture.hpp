@@ -1,6 +1,7 @@
 #pragma once
 // The scan service on an ephemeral port with a private artifact directory, plus helpers that put
 // inputs into that directory and read outputs back, and a PLY body reader for the outputs.
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -32,6 +33,26 @@ inline std::vector<std::vector<float>> ply_float_rows(const std::string& ply, st
   std::vector<std::vector<float>> rows((ply.size() - header) / (floats * sizeof(float)), std::vector<float>(floats));
   for (std::size_t i = 0; i < rows.size(); ++i) std::memcpy(rows[i].data(), ply.data() + header + i * floats * sizeof(float), floats * sizeof(float));
   return rows;
+}
+
+// A vertex of the decode route's cloud: x y z nx ny nz (float32), stripe (int32), row (float32),
+// col (int32), as its PLY header declares.
+struct DecodedVertex {
+  float p[3], n[3];
+  std::int32_t stripe;
+  float row;
+  std::int32_t col;
+};
+static_assert(sizeof(DecodedVertex) == 36);
+inline const char* kDecodedPlyProperties =
+    "property float x\nproperty float y\nproperty float z\nproperty float nx\nproperty float ny\n"
+    "property float nz\nproperty int stripe\nproperty float row\nproperty int col\nend_header\n";
+
+inline std::vector<DecodedVertex> decoded_vertices(const std::string& ply) {
+  const std::size_t header = ply.find("end_header\n") + 11;
+  std::vector<DecodedVertex> v((ply.size() - header) / sizeof(DecodedVertex));
+  std::memcpy(v.data(), ply.data() + header, v.size() * sizeof(DecodedVertex));
+  return v;
 }
 
 }  // namespace seampath::contract

@@ -1,5 +1,6 @@
 // Contract of the scan service's decode, cloud and simulate routes (issue 4) and their input
 // checks; responses validated against proto-json. The merge route: scan_merge_test.cpp.
+#include <algorithm>
 #include <cstring>
 
 #include <opencv2/core.hpp>
@@ -75,19 +76,31 @@ TEST_F(ScanContract, SimulatedPlaneDecodesToThatPlaneInTheBaseFrame) {
   EXPECT_GT(out["points"].get<int>(), 10000);
   EXPECT_GT(out["report"]["stripes_found"].get<int>(), 20);
   EXPECT_GT(out["report"]["mesh_triangles"].get<int>(), 10000);
+  // Each point carries its stripe index and pixel (issue 4 point 2): the header declares them, and
+  // eq. 7 (DESIGN.md §4) from (row, col, stripe), moved by the robot pose, gives the point back.
   const std::string ply = read_back(out["cloud"]);
-  const std::size_t header = ply.find("end_header\n") + 11;
-  const std::size_t n = (ply.size() - header) / (6 * sizeof(float));
+  ASSERT_NE(ply.find(kDecodedPlyProperties), std::string::npos) << ply.substr(0, 400);
+  const auto vertices = decoded_vertices(ply);
+  const std::size_t n = vertices.size();
   ASSERT_EQ(n, out["points"].get<std::size_t>());
-  double sum_abs_x = 0, sum_normal_x = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    float v[6];
-    std::memcpy(v, ply.data() + header + i * sizeof v, sizeof v);
-    sum_abs_x += std::abs(v[0]);
-    EXPECT_LT(std::abs(v[0]), 0.5f);  // on the plane x = 0
-    EXPECT_GT(std::abs(v[3]), 0.98f);  // normal ±x within 11° at noise σ = 2
-    sum_normal_x += std::abs(v[3]);
+  const double Ds = c["Ds"], Dp = c["Dp"], W = c["W"], P = c["P"], v0 = c["v0"], h0 = c["h0"];
+  double sum_abs_x = 0, sum_normal_x = 0, worst_eq7 = 0;
+  for (const DecodedVertex& v : vertices) {
+    sum_abs_x += std::abs(v.p[0]);
+    EXPECT_LT(std::abs(v.p[0]), 0.5f);  // on the plane x = 0
+    EXPECT_GT(std::abs(v.n[0]), 0.98f);  // normal ±x within 11° at noise σ = 2
+    sum_normal_x += std::abs(v.n[0]);
+    ASSERT_GE(v.stripe, c["n_min"].get<int>());
+    ASSERT_LE(v.stripe, c["n_max"].get<int>());
+    ASSERT_GE(v.col, 0);
+    ASSERT_LT(v.col, c["width"].get<int>());
+    ASSERT_GE(v.row, 0.0f);
+    ASSERT_LE(v.row, c["height"].get<float>() - 1);
+    const double den = (v.row - v0) * P * Dp + W * v.stripe;
+    const geom::Vec3 eq7(Dp - Dp * Ds / den, (v.col - h0) * P * Dp * Ds / den, W * v.stripe * Ds / den + 1000.0);
+    worst_eq7 = std::max(worst_eq7, (eq7 - geom::Vec3(v.p[0], v.p[1], v.p[2])).norm());
   }
+  EXPECT_LT(worst_eq7, 1e-3);  // float32 storage of row and coordinates
   EXPECT_LT(sum_abs_x / n, 0.05);  // mean error < 0.05 mm (issue 4)
   EXPECT_GT(sum_normal_x / n, 0.999);
 }
@@ -111,16 +124,11 @@ TEST_F(ScanContract, SimulateThenDecodeRecoversThePlane) {
   ASSERT_EQ(r.status, 200u) << r.body;
   const auto out = nlohmann::json::parse(r.body);
   EXPECT_GT(out["points"].get<int>(), 10000);
-  const std::string ply = read_back(out["cloud"]);
-  const std::size_t header = ply.find("end_header\n") + 11;
-  const std::size_t n = (ply.size() - header) / (6 * sizeof(float));
+  const auto vertices = decoded_vertices(read_back(out["cloud"]));
+  ASSERT_EQ(vertices.size(), out["points"].get<std::size_t>());
   double sum = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    float v[6];
-    std::memcpy(v, ply.data() + header + i * sizeof v, sizeof v);
-    sum += std::abs(v[0] + 20.0f);
-  }
-  EXPECT_LT(sum / n, 0.05);
+  for (const DecodedVertex& v : vertices) sum += std::abs(v.p[0] + 20.0f);
+  EXPECT_LT(sum / static_cast<double>(vertices.size()), 0.05);
 
   EXPECT_TRUE(is_problem(post("/v1/scans/simulate", nlohmann::json{{"mesh", store("garbage", "model/stl")}, {"calibration", calibration()},
                                                                   {"robot_pose", kIdentity}, {"hand_eye", kIdentity}}.dump()), 422));

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -72,6 +73,24 @@ TEST(CloudIo, BinaryPlyRoundTrip) {
   ASSERT_TRUE(r->cloud.has_normals());
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(r->cloud.points[i], c.points[i]);  // all exactly representable in float32
+    EXPECT_EQ(r->cloud.normals[i], c.normals[i]);
+  }
+}
+
+// The decode route's clouds carry stripe/row/col columns; ingesting one (e.g. as a merge patch)
+// must skip them and keep points and normals.
+TEST(CloudIo, BinaryPlyWithExtraScalarColumnsReadsPointsAndNormals) {
+  const geom::PointCloud c = known_cloud();
+  const std::vector<std::int32_t> stripe = {10, 11, 12};
+  const std::vector<float> row = {0.5f, 1.5f, 2.5f};
+  const std::vector<geom::PlyScalarColumn> columns = {{"stripe", std::span<const std::int32_t>(stripe)},
+                                                     {"row", std::span<const float>(row)}};
+  const auto r = read_cloud(geom::encode_ply(c, columns), CloudFormat::detect, 1.0);
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  ASSERT_EQ(r->cloud.points.size(), 3u);
+  ASSERT_TRUE(r->cloud.has_normals());
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(r->cloud.points[i], c.points[i]);
     EXPECT_EQ(r->cloud.normals[i], c.normals[i]);
   }
 }

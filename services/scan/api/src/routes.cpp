@@ -46,6 +46,22 @@ geom::PointCloud finish_cloud(geom::PointCloud cloud, const Eigen::Isometry3d& T
   return geom::transformed(std::move(cloud), T_base_sensor);
 }
 
+// The cloud (points[i] from decoded.points[i]) with each point's stripe index and pixel, so
+// that a point can be traced back to the image (issue 4 point 2).
+std::string encode_decoded_ply(const geom::PointCloud& cloud, const scan::DecodedScan& decoded) {
+  std::vector<std::int32_t> stripe, col;
+  std::vector<float> row;
+  for (const scan::DecodedPoint& p : decoded.points) {
+    stripe.push_back(p.stripe);
+    row.push_back(p.row);
+    col.push_back(p.col);
+  }
+  const geom::PlyScalarColumn columns[] = {{"stripe", std::span<const std::int32_t>(stripe)},
+                                           {"row", std::span<const float>(row)},
+                                           {"col", std::span<const std::int32_t>(col)}};
+  return geom::encode_ply(cloud, columns);
+}
+
 class ScanRoutes {
  public:
   explicit ScanRoutes(artifacts::ArtifactClient& artifacts) : artifacts_(artifacts) {}
@@ -76,7 +92,7 @@ class ScanRoutes {
     geom::TriangleMesh mesh = geom::transformed(scan::grid_mesh(*decoded, calib), T_base_S);
     const double total_ms = ms_since(start);
 
-    auto cloud_ref = artifacts_.put(geom::encode_ply(cloud), "application/x-ply");
+    auto cloud_ref = artifacts_.put(encode_decoded_ply(cloud, *decoded), "application/x-ply");
     if (!cloud_ref) return artifacts::problem_for(cloud_ref.error());
     auto mesh_ref = artifacts_.put(geom::encode_ply(mesh), "application/x-ply");
     if (!mesh_ref) return artifacts::problem_for(mesh_ref.error());
