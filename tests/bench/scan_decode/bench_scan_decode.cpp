@@ -1,6 +1,10 @@
 // bench_scan_decode: decode time split (median of 20, one core), centre accuracy against the
 // simulator's ground truth, and point error at several noise levels (issue 4).
+#include <malloc.h>
+
 #include <algorithm>
+#include <atomic>
+#include <new>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +18,29 @@
 
 using namespace seampath::scan;
 using seampath::geom::Vec3;
+
+// Heap accounting for the peak memory of a decode: every operator new/delete of the process goes
+// through these (the decoder allocates only through std containers).
+namespace {
+std::atomic<std::size_t> g_live{0}, g_peak{0};
+void note_alloc(void* p) {
+  const std::size_t now = g_live += malloc_usable_size(p);
+  for (std::size_t peak = g_peak; now > peak && !g_peak.compare_exchange_weak(peak, now);) {
+  }
+}
+}  // namespace
+
+void* operator new(std::size_t n) {
+  void* p = std::malloc(n ? n : 1);
+  if (!p) throw std::bad_alloc();
+  note_alloc(p);
+  return p;
+}
+void operator delete(void* p) noexcept {
+  if (p) g_live -= malloc_usable_size(p);
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept { operator delete(p); }
 
 namespace {
 
@@ -111,6 +138,12 @@ int main(int argc, char** argv) {
       total.push_back(std::chrono::duration<double, std::milli>(t2 - t0).count());
       if (base.size() != d->points.size()) return 1;
     }
+    const std::size_t live_before = g_live;
+    g_peak = live_before;
+    const auto probe = decode(img, c);
+    const std::size_t peak_bytes = g_peak - live_before;
+    std::printf("decode at noise 2: peak heap %.2f MiB above its input (the 16-bit image, %.2f MiB), result %zu points\n",
+                double(peak_bytes) / (1 << 20), double(img.data.size() * 2) / (1 << 20), probe->points.size());
     std::printf("decode at noise 2 (median of 20, one core): centres %.3f ms, indexing %.3f ms, triangulation %.3f ms, "
                 "to base %.3f ms, total %.3f ms (fastest of 20: %.3f ms)\n",
                 median(tc), median(ti), median(tt), median(tb), median(total),

@@ -34,30 +34,35 @@ int find_root(std::vector<int>& parent, int i) {
 std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration& c, float tol, float pred_tol) {
   std::vector<Segment> segs;
   const int W = static_cast<int>(cc.col_begin.size()) - 1;
-  // Nearest centre of the previous column for each centre of this one, and back: both columns
-  // are sorted by row, so one merge-like sweep each (nearest[k] is an index into the other).
-  std::vector<int> fwd, back;
-  auto nearest_all = [&](int ca, int cb, std::vector<int>& out) {
-    const int a0 = cc.col_begin[ca], a1 = cc.col_begin[ca + 1], b0 = cc.col_begin[cb], b1 = cc.col_begin[cb + 1];
-    out.assign(std::size_t(a1 - a0), -1);
+  // Mutual nearest neighbours between the centres of two neighbouring columns. Both columns are
+  // sorted by row, so one merge-like sweep finds each centre's nearest in the previous column,
+  // and that one's nearest in this column is this centre iff neither of this centre's sorted
+  // neighbours is nearer to it.
+  std::vector<int> mutual;  // per centre of this column: its mutual nearest in the previous, or −1
+  auto mutual_nearest = [&](int col) {
+    const int a0 = cc.col_begin[col], a1 = cc.col_begin[col + 1], b0 = cc.col_begin[col - 1], b1 = cc.col_begin[col];
+    mutual.assign(std::size_t(a1 - a0), -1);
     if (b0 == b1) return;
     int j = b0;
     for (int k = a0; k < a1; ++k) {
       const float row = cc.centres[k].row;
       while (j + 1 < b1 && std::abs(cc.centres[j + 1].row - row) <= std::abs(cc.centres[j].row - row)) ++j;
-      out[std::size_t(k - a0)] = j;
+      const float pr = cc.centres[j].row, dist = std::abs(row - pr);
+      const bool nearer_above = k > a0 && std::abs(cc.centres[k - 1].row - pr) < dist;
+      const bool nearer_below = k + 1 < a1 && std::abs(cc.centres[k + 1].row - pr) <= dist;
+      if (!nearer_above && !nearer_below) mutual[std::size_t(k - a0)] = j;
     }
   };
   for (int col = 0; col < W; ++col) {
-    if (col > 0) nearest_all(col, col - 1, fwd), nearest_all(col - 1, col, back);
+    if (col > 0) mutual_nearest(col);
     for (int k = cc.col_begin[col]; k < cc.col_begin[col + 1]; ++k) {
       detail::Centre& ce = cc.centres[k];
       if (col > 0) {
-        const int prev = fwd[std::size_t(k - cc.col_begin[col])];
+        const int prev = mutual[std::size_t(k - cc.col_begin[col])];
         // Along a stripe on a smooth surface the row changes smoothly: once a segment has a
         // slope, the next centre must lie near the extrapolated row (pred_tol). A stripe that
         // meets another at a depth jump, within a pixel or so by chance, steps off that line.
-        if (prev >= 0 && back[std::size_t(prev - cc.col_begin[col - 1])] == k) {
+        if (prev >= 0) {
           const Segment& ps = segs[std::size_t(cc.centres[prev].seg)];
           const bool has_slope = ps.count >= 2;
           const float predicted = cc.centres[prev].row + (has_slope ? ps.slope : 0.0f);
