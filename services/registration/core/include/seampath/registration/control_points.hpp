@@ -1,0 +1,45 @@
+#pragma once
+// Paper §6: each registered weld point T·p2 moved along its registered approach vector T·u onto
+// the scanned surface (the line through it, both directions, nearest crossing within the search
+// distance), the approach and retreat points moved with it, the tool orientation rotated by T.
+// Control points are cad::ControlPointFrames, as the cad core's build_path produces them.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <tl/expected.hpp>
+
+#include "seampath/cad/tool_frames.hpp"
+#include "seampath/geometry/types.hpp"
+#include "seampath/registration/errors.hpp"
+#include "seampath/registration/scan_surface.hpp"
+
+namespace seampath::registration {
+
+struct ControlPointOptions {
+  double search_mm = 20;  // largest |t| along u (beyond the correction cap, so that a large
+                          // correction is measured and flagged rather than reported missed)
+};
+
+struct TranslatedControlPoint {
+  bool missed = true;          // no scan surface crossed within search_mm
+  geom::Vec3 cad = geom::Vec3::Zero();         // p2 as given
+  geom::Vec3 registered = geom::Vec3::Zero();  // T·p2
+  geom::Vec3 translated = geom::Vec3::Zero();  // on the scan (= registered when missed)
+  double deviation_mm = 0;     // |translated − registered|
+  double offset_mm = 0;        // signed, along the registered unit u (+: further along u)
+  geom::Vec3 approach = geom::Vec3::Zero();    // T·approach moved by translated − registered
+  geom::Vec3 retreat = geom::Vec3::Zero();
+  geom::Vec3 u = geom::Vec3::Zero();           // registered unit approach direction
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // R_T · frame, w ≥ 0
+  geom::Vec3 surface_normal = geom::Vec3::Zero();  // scan normal at the hit
+};
+
+// Errors: non_rigid_transform / non_finite (field "transform"), invalid_options (search ≤ 0),
+// non_finite or zero u (field "control_points[k]").
+tl::expected<std::vector<TranslatedControlPoint>, Error> translate_control_points(
+    std::span<const cad::ControlPointFrames> points, const Eigen::Isometry3d& T_scan_cad,
+    const ScanSurface& scan, const ControlPointOptions& options = {});
+
+}  // namespace seampath::registration

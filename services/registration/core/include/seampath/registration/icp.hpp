@@ -1,0 +1,112 @@
+#pragma once
+// Step 4 of the method (paper §5): ICP of the visible CAD sample onto the scanned surface,
+// T_scan_cad maps CAD points onto the scan (DESIGN.md §2). Point-to-surface correspondences
+// (ScanSurface), in parallel over spatially sorted sample points; gate + robust kernel; three
+// objectives. "Did not converge" and "no overlap" are results, bad input is an Error.
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <tl/expected.hpp>
+
+#include "seampath/geometry/types.hpp"
+#include "seampath/registration/errors.hpp"
+#include "seampath/registration/scan_surface.hpp"
+
+namespace seampath::registration {
+
+enum class IcpMethod {
+  point_to_point,  // paper eq. 10, closed form (weighted Kabsch/Umeyama), targets on the surface
+  point_to_plane,  // linearised Gauss–Newton on n·(Rp + t − q), 6×6
+  symmetric,       // paper eq. 9, Rusinkiewicz 2019: (Rp − R⁻¹q)·(n_p + n_q), needs sample normals
+};
+enum class RobustKernel { none, huber, tukey };
+
+struct IcpOptions {
+  IcpMethod method = IcpMethod::point_to_plane;
+  int max_iterations = 50;
+  double max_correspondence_mm = 10;  // gate: farther pairs are not correspondences
+  // Huber by default: Tukey gives zero weight to a consistent minority of pairs (the one face
+  // that fixes a direction, while it is still a few mm off) and can stop short of the optimum.
+  RobustKernel kernel = RobustKernel::huber;
+  // Kernel scale; 0 = auto each iteration: 4.685 (Tukey) or 1.345 (Huber) × 1.4826 × MAD of the
+  // residuals, never below min_kernel_scale_mm (so exact data does not collapse the scale).
+  double kernel_scale_mm = 0;
+  double min_kernel_scale_mm = 0.1;
+  // Stop when one step moves less than both of these …
+  double rotation_epsilon_deg = 1e-4;
+  double translation_epsilon_mm = 1e-4;
+  // … or the RMSE changes by less than this fraction between iterations.
+  double relative_rmse_epsilon = 1e-6;
+  std::size_t min_points = 10;         // fewer sample points → too_few_points
+  double unit_ratio_limit = 100;       // extent ratio beyond which the units are suspect
+  double weak_direction_ratio = 1e-2;  // conditioning: λ/λmax below this = unconstrained
+  unsigned threads = 0;                // 0 = one per core
+};
+
+enum class StopReason {
+  transform_converged,  // the last step moved less than the rotation and translation epsilons
+  rmse_converged,       // the relative RMSE change fell below its epsilon
+  max_iterations,
+  no_overlap,           // no sample point has a scan surface within the gate
+  degenerate,           // the linear system could not be solved (e.g. < 3 distinct pairs)
+};
+const char* to_string(StopReason reason);
+
+// One weak direction of the point-to-plane normal equations (eigenvector of the scaled 6×6).
+struct WeakDirection {
+  bool translation = false;  // true: the part may slide along `axis`; false: rotate about it
+  geom::Vec3 axis = geom::Vec3::Zero();  // unit, base frame; a rotation axis passes through `centre`
+  double ratio = 0;          // λ / λmax
+  std::string description;   // "translation along [1.000, 0.000, 0.000]"
+};
+
+struct Conditioning {
+  // Eigen-decomposition of Σ w·J·Jᵀ with J = [(p − c)×n / L; n], at the final pose: rotation
+  // is scaled by the characteristic length L so that both halves are in millimetres.
+  Eigen::Matrix<double, 6, 1> eigenvalues = Eigen::Matrix<double, 6, 1>::Zero();  // ascending
+  Eigen::Matrix<double, 6, 6> eigenvectors = Eigen::Matrix<double, 6, 6>::Zero();  // columns; [rot; trans]
+  double ratio = 0;            // λmin / λmax
+  double length_scale_mm = 0;  // L: RMS distance of the sample from its centroid
+  geom::Vec3 centre = geom::Vec3::Zero();
+  std::vector<WeakDirection> weak;  // ratio < weak_direction_ratio, weakest first
+};
+
+struct IcpTiming {
+  double setup_ms = 0;            // validation, spatial sort
+  double correspondences_ms = 0;  // all iterations
+  double solve_ms = 0;            // weights + normal equations + solve
+  double total_ms = 0;
+};
+
+struct IcpResult {
+  Eigen::Isometry3d T_scan_cad = Eigen::Isometry3d::Identity();
+  bool converged = false;    // transform_converged or rmse_converged
+  int iterations = 0;        // updates applied
+  StopReason stop = StopReason::max_iterations;
+  std::string stop_message;
+  std::size_t correspondences = 0;  // at the final pose, within the gate
+  double fitness = 0;        // correspondences / sample points
+  double rmse_mm = 0;        // sqrt(mean d²) over those correspondences (point-to-surface d)
+  Conditioning conditioning;
+  IcpTiming timing;
+  std::vector<std::string> warnings;  // weak directions, low fitness
+};
+
+// cad_sample: visible CAD surface (points; normals required for point_to_plane conditioning
+// with the scan's normals and for symmetric). T_init: identity = the CAD at its nominal pose.
+tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, const ScanSurface& scan,
+                                            const Eigen::Isometry3d& T_init = Eigen::Isometry3d::Identity(),
+                                            const IcpOptions& options = {});
+
+// Checks used by register_icp, public for the HTTP shell: R orthonormal within 1e-6, det = +1,
+// last row (0 0 0 1), all finite.
+tl::expected<void, Error> validate_rigid(const Eigen::Isometry3d& T, const std::string& field);
+
+// Rotation angle (deg) and translation norm (mm) of A⁻¹·B: pose error in tests and reports.
+std::array<double, 2> pose_difference(const Eigen::Isometry3d& A, const Eigen::Isometry3d& B);
+
+}  // namespace seampath::registration

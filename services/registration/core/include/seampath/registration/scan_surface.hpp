@@ -1,0 +1,74 @@
+#pragma once
+// The scan as a surface, built once per scan and shared by ICP, residuals and control points
+// (issue 5: "correspondences point-to-surface"). With a scanned mesh, a query returns the exact
+// closest point on its triangles (Embree point query) and rays hit the triangles (cad::RayScene).
+// Without one, each scan point carries the plane of its k nearest neighbours (centroid + normal,
+// from the scan's normals when it has them, else PCA), and a query returns the foot of the
+// perpendicular on the closest of its nearest points' planes: a sparse stripe scan is then not penalised for the
+// gaps between its stripes. Immutable after build; safe to query from many threads; cheap to copy.
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <utility>
+
+#include <tl/expected.hpp>
+
+#include "seampath/geometry/types.hpp"
+#include "seampath/registration/errors.hpp"
+
+namespace seampath::registration {
+
+struct ScanSurfaceOptions {
+  int plane_neighbours = 10;      // k of the local planes (cloud only)
+  std::size_t plane_candidates = 5;  // a query takes the closest of its n nearest points' planes (≤ 16)
+  std::size_t min_points = 10;    // fewer scan points (or mesh vertices) → too_few_points
+  // A surface point more than this far sideways from its scan data (past the border of the
+  // scanned area, or across a hole) is not a match. 0: auto = 3 × the median distance from a
+  // scan point to its k-th neighbour (about 1.5 stripe gaps on a stripe scan of k points/stripe).
+  double max_lateral_mm = 0;
+  unsigned threads = 0;           // build threads (planes); 0 = one per core
+};
+
+struct SurfaceMatch {
+  bool found = false;        // false: nothing within the gate, or past the scanned area
+  geom::Vec3 point = geom::Vec3::Zero();   // closest surface point (mesh) or foot on the local plane
+  geom::Vec3 normal = geom::Vec3::Zero();  // unit surface normal there (sign as the scan's)
+  double distance_mm = 0;    // |query − point|
+  std::size_t nearest = 0;   // index of the nearest scan point (or vertex)
+};
+
+// A line hit for control points: point = origin + t·direction.
+struct LineHit {
+  bool hit = false;
+  double t = 0;
+  geom::Vec3 point = geom::Vec3::Zero();
+  geom::Vec3 normal = geom::Vec3::Zero();
+};
+
+class ScanSurface {
+ public:
+  // A cloud (normals optional). Errors: empty_input, too_few_points, non_finite (field names the point).
+  static tl::expected<ScanSurface, Error> from_cloud(geom::PointCloud scan, const ScanSurfaceOptions& options = {});
+  // A scanned mesh: its vertices are the scan points; queries and rays use its triangles.
+  static tl::expected<ScanSurface, Error> from_mesh(geom::TriangleMesh mesh, const ScanSurfaceOptions& options = {});
+
+  // Closest point of the scanned surface within gate_mm of p.
+  [[nodiscard]] SurfaceMatch closest(const geom::Vec3& p, double gate_mm) const;
+  // The nearest crossing of the line p + t·d (d unit, |t| ≤ search_mm, both directions) with the
+  // surface: the mesh's triangles, or the plane fitted to the scan points around the line.
+  [[nodiscard]] LineHit intersect_line(const geom::Vec3& p, const geom::Vec3& d, double search_mm) const;
+
+  [[nodiscard]] const geom::PointCloud& cloud() const;   // scan points (mesh vertices), mm
+  [[nodiscard]] bool has_mesh() const;
+  [[nodiscard]] const geom::Aabb& bounds() const;
+  [[nodiscard]] double spacing_mm() const;      // median k-th-neighbour distance (see max_lateral_mm)
+  [[nodiscard]] double max_lateral_mm() const;  // the value in use
+
+  struct Impl;
+
+ private:
+  explicit ScanSurface(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+  std::shared_ptr<const Impl> impl_;
+};
+
+}  // namespace seampath::registration

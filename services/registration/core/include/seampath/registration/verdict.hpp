@@ -1,0 +1,51 @@
+#pragma once
+// Paper §6: local RMSE over the control points (translated vs registered) and the go/no-go
+// verdict: proceed only if the global and local RMSE are within their thresholds and every
+// control point was found and translated within the correction cap.
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "seampath/registration/control_points.hpp"
+
+namespace seampath::registration {
+
+struct VerdictOptions {
+  double global_rmse_mm = 0.5;
+  double local_rmse_mm = 0.5;
+  double max_correction_mm = 5;  // a control point moved further is not trusted
+};
+
+enum class Verdict { proceed, flagged };
+enum class ReasonCode {
+  global_rmse,       // global RMSE above its threshold
+  local_rmse,        // local RMSE above its threshold
+  correction_cap,    // one control point moved more than max_correction_mm
+  missed,            // one control point's line crossed no scan surface
+  no_control_points,
+  not_registered,    // global RMSE not finite (registration found no overlap)
+};
+const char* to_string(Verdict verdict);
+const char* to_string(ReasonCode code);
+
+struct VerdictReason {
+  ReasonCode code;
+  std::optional<std::size_t> control_point;  // index, for correction_cap and missed
+  double value = 0;  // the measured figure (mm); 0 for missed / no_control_points
+  double limit = 0;  // the threshold it broke
+  std::string message;
+};
+
+struct VerdictResult {
+  Verdict verdict = Verdict::flagged;
+  double global_rmse_mm = 0;
+  double local_rmse_mm = 0;  // sqrt(mean deviation²) over the control points that were not missed
+  std::vector<VerdictReason> reasons;  // empty iff proceed
+};
+
+VerdictResult decide(double global_rmse_mm, std::span<const TranslatedControlPoint> points,
+                     const VerdictOptions& options = {});
+
+}  // namespace seampath::registration

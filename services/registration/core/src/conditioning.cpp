@@ -1,0 +1,70 @@
+// How well the scan constrains the pose (issue 5: say so rather than report a false precision).
+// The point-to-plane normal matrix Σ w·J·Jᵀ, J = [(p − c)×n / L; n], has one eigenvalue per
+// direction of motion; L (the RMS radius of the pairs about c) turns rotations into millimetres
+// of motion at the sample's scale, so rotation and translation eigenvalues compare. A direction
+// whose eigenvalue is a tiny fraction of the largest can move without changing the residual:
+// two flat plates meeting at a straight seam let the part slide along the seam.
+#include <cmath>
+#include <cstdio>
+
+#include <Eigen/Eigenvalues>
+
+#include "icp_internal.hpp"
+
+namespace seampath::registration::detail {
+
+namespace {
+std::string vec_text(const geom::Vec3& v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "[%.3f, %.3f, %.3f]", v.x(), v.y(), v.z());
+  return buf;
+}
+}  // namespace
+
+Conditioning conditioning_of(const Correspondences& c, double weak_ratio) {
+  Conditioning out;
+  geom::Vec3 centre = geom::Vec3::Zero();
+  double wsum = 0;
+  for (std::size_t i = 0; i < c.p.size(); ++i)
+    if (c.w[i] > 0) centre += c.w[i] * c.p[i], wsum += c.w[i];
+  if (!(wsum > 0)) return out;
+  centre /= wsum;
+  double r2 = 0;
+  for (std::size_t i = 0; i < c.p.size(); ++i)
+    if (c.w[i] > 0) r2 += c.w[i] * (c.p[i] - centre).squaredNorm();
+  const double L = std::max(std::sqrt(r2 / wsum), 1e-9);
+  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+  for (std::size_t i = 0; i < c.p.size(); ++i) {
+    if (!(c.w[i] > 0)) continue;
+    Eigen::Matrix<double, 6, 1> J;
+    J << (c.p[i] - centre).cross(c.nq[i]) / L, c.nq[i];
+    A.selfadjointView<Eigen::Upper>().rankUpdate(J, c.w[i]);
+  }
+  A = A.selfadjointView<Eigen::Upper>();
+  A /= wsum;  // per pair, so the figures do not grow with the sample size
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(A);
+  out.eigenvalues = eig.eigenvalues();
+  out.eigenvectors = eig.eigenvectors();
+  out.length_scale_mm = L;
+  out.centre = centre;
+  const double top = out.eigenvalues(5);
+  out.ratio = top > 0 ? std::max(out.eigenvalues(0), 0.0) / top : 0;
+  for (int k = 0; k < 6; ++k) {
+    const double ratio = top > 0 ? std::max(out.eigenvalues(k), 0.0) / top : 0;
+    if (ratio >= weak_ratio) break;
+    const Eigen::Matrix<double, 6, 1> v = out.eigenvectors.col(k);
+    WeakDirection w;
+    w.translation = v.tail<3>().norm() >= v.head<3>().norm();
+    w.axis = (w.translation ? v.tail<3>() : v.head<3>()).normalized();
+    if (w.axis.maxCoeff() < -w.axis.minCoeff()) w.axis = -w.axis;  // largest component positive
+    w.ratio = ratio;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " (λ/λmax = %.2g)", ratio);
+    w.description = (w.translation ? "translation along " : "rotation about ") + vec_text(w.axis) +
+                    (w.translation ? std::string() : " through " + vec_text(centre)) + buf;
+    out.weak.push_back(std::move(w));
+  }
+  return out;
+}
+
+}  // namespace seampath::registration::detail

@@ -1,0 +1,47 @@
+// Paper §6: control points moved along their registered approach vectors onto the scan.
+#include "seampath/registration/control_points.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "seampath/geometry/types.hpp"
+#include "seampath/registration/icp.hpp"
+
+namespace seampath::registration {
+
+tl::expected<std::vector<TranslatedControlPoint>, Error> translate_control_points(
+    std::span<const cad::ControlPointFrames> points, const Eigen::Isometry3d& T, const ScanSurface& scan,
+    const ControlPointOptions& options) {
+  if (auto ok = validate_rigid(T, "transform"); !ok) return tl::unexpected(ok.error());
+  if (!(options.search_mm > 0) || !std::isfinite(options.search_mm))
+    return tl::unexpected(Error{ErrorCode::invalid_options, "search_mm", "search_mm must be a positive number"});
+  std::vector<TranslatedControlPoint> out;
+  out.reserve(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const auto& cp = points[k];
+    const std::string field = "control_points[" + std::to_string(k) + "]";
+    if (!cp.weld.allFinite() || !cp.u.allFinite() || !cp.approach.allFinite() || !cp.retreat.allFinite() ||
+        !cp.frame.rotation.allFinite())
+      return tl::unexpected(Error{ErrorCode::non_finite, field, field + " has a non-finite coordinate"});
+    if (cp.u.norm() <= 1e-9)
+      return tl::unexpected(Error{ErrorCode::invalid_options, field + ".u", field + " has a zero approach vector"});
+    TranslatedControlPoint t;
+    t.cad = cp.weld;
+    t.registered = T * cp.weld;
+    t.u = (T.linear() * cp.u).normalized();
+    t.orientation = geom::canonical_sign(Eigen::Quaterniond(T.linear() * cp.frame.rotation).normalized());
+    const LineHit hit = scan.intersect_line(t.registered, t.u, options.search_mm);
+    t.missed = !hit.hit;
+    t.translated = hit.hit ? hit.point : t.registered;
+    t.offset_mm = hit.hit ? hit.t : 0;
+    t.deviation_mm = (t.translated - t.registered).norm();
+    t.surface_normal = hit.normal;
+    const geom::Vec3 shift = t.translated - t.registered;
+    t.approach = T * cp.approach + shift;
+    t.retreat = T * cp.retreat + shift;
+    out.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace seampath::registration

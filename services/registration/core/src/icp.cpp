@@ -1,0 +1,168 @@
+// The ICP loop (paper §5): validate, sort the sample spatially, then iterate correspondences →
+// robust weights → one update until the step, the RMSE change or the iteration budget says stop.
+// A final correspondence pass at the returned pose gives fitness, RMSE and conditioning.
+#include "seampath/registration/icp.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "icp_internal.hpp"
+#include "validation.hpp"
+
+namespace seampath::registration {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+tl::expected<void, Error> validate_options(const IcpOptions& o) {
+  auto bad = [](const char* field, const char* what) {
+    return tl::unexpected(Error{ErrorCode::invalid_options, field, std::string(field) + " " + what});
+  };
+  if (o.max_iterations < 1) return bad("max_iterations", "must be >= 1");
+  if (!(o.max_correspondence_mm > 0) || !std::isfinite(o.max_correspondence_mm))
+    return bad("max_correspondence_mm", "must be a positive number");
+  if (!(o.kernel_scale_mm >= 0) || !(o.min_kernel_scale_mm > 0)) return bad("kernel_scale_mm", "must be >= 0 (min > 0)");
+  if (!(o.rotation_epsilon_deg >= 0) || !(o.translation_epsilon_mm >= 0) || !(o.relative_rmse_epsilon >= 0))
+    return bad("epsilon", "convergence thresholds must be >= 0");
+  return {};
+}
+
+}  // namespace
+
+const char* to_string(StopReason reason) {
+  switch (reason) {
+    case StopReason::transform_converged: return "transform_converged";
+    case StopReason::rmse_converged: return "rmse_converged";
+    case StopReason::max_iterations: return "max_iterations";
+    case StopReason::no_overlap: return "no_overlap";
+    case StopReason::degenerate: return "degenerate";
+  }
+  return "unknown";
+}
+
+tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, const ScanSurface& scan,
+                                            const Eigen::Isometry3d& T_init, const IcpOptions& options) {
+  const auto t0 = Clock::now();
+  if (auto ok = validate_options(options); !ok) return tl::unexpected(ok.error());
+  if (auto ok = detail::validate_points(cad_sample.points, options.min_points, "cad_sample.points"); !ok)
+    return tl::unexpected(ok.error());
+  const bool normals = cad_sample.has_normals();
+  if (!cad_sample.normals.empty() && !normals)
+    return tl::unexpected(Error{ErrorCode::invalid_options, "cad_sample.normals", "cad_sample.normals must be empty or one per point"});
+  for (std::size_t i = 0; normals && i < cad_sample.normals.size(); ++i)
+    if (!cad_sample.normals[i].allFinite())
+      return tl::unexpected(Error{ErrorCode::non_finite, "cad_sample.normals[" + std::to_string(i) + "]",
+                                  "non-finite normal cad_sample.normals[" + std::to_string(i) + "]"});
+  if (options.method == IcpMethod::symmetric && !normals)
+    return tl::unexpected(Error{ErrorCode::missing_normals, "cad_sample.normals", "the symmetric objective needs CAD normals"});
+  if (auto ok = validate_rigid(T_init, "initial_transform"); !ok) return tl::unexpected(ok.error());
+  if (auto ok = detail::validate_units(cad_sample.bbox(), scan.bounds(), options.unit_ratio_limit); !ok)
+    return tl::unexpected(ok.error());
+
+  // Spatially sorted copy of the sample (normals made unit: n_p + n_q assumes it).
+  const std::vector<std::size_t> order = detail::spatial_order(cad_sample.points);
+  std::vector<geom::Vec3> pts(order.size()), nrm(normals ? order.size() : 0);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    pts[i] = cad_sample.points[order[i]];
+    if (normals) nrm[i] = cad_sample.normals[order[i]].normalized();
+  }
+
+  IcpResult res;
+  res.timing.setup_ms = ms_since(t0);
+  Eigen::Isometry3d T = T_init;
+  detail::Correspondences c;
+  const double gate = options.max_correspondence_mm;
+  double prev_rmse = -1;
+  bool stopped = false;
+  for (int it = 0; it < options.max_iterations && !stopped; ++it) {
+    auto tc = Clock::now();
+    detail::find_correspondences(pts, nrm, T, scan, gate, options.threads, c);
+    res.timing.correspondences_ms += ms_since(tc);
+    if (c.count == 0) {
+      res.stop = StopReason::no_overlap;
+      stopped = true;
+      break;
+    }
+    const double rmse = detail::rmse_of(c);
+    if (prev_rmse >= 0 && std::abs(prev_rmse - rmse) <= options.relative_rmse_epsilon * prev_rmse) {
+      res.stop = StopReason::rmse_converged;
+      stopped = true;
+      break;
+    }
+    prev_rmse = rmse;
+    tc = Clock::now();
+    detail::robust_weights(c, options);
+    const auto step = detail::solve_step(c, options.method, options.threads);
+    res.timing.solve_ms += ms_since(tc);
+    if (!step) {
+      res.stop = StopReason::degenerate;
+      stopped = true;
+      break;
+    }
+    T = *step * T;
+    T.makeAffine();
+    ++res.iterations;
+    const double angle = Eigen::AngleAxisd(step->linear()).angle() * 180.0 / std::numbers::pi;
+    if (angle < options.rotation_epsilon_deg && step->translation().norm() < options.translation_epsilon_mm) {
+      res.stop = StopReason::transform_converged;
+      stopped = true;
+    }
+  }
+  if (!stopped) res.stop = StopReason::max_iterations;
+  // Re-orthonormalise: many small updates accumulate rounding in R.
+  const Eigen::Quaterniond q(T.linear());
+  T.linear() = q.normalized().toRotationMatrix();
+  res.T_scan_cad = T;
+  res.converged = res.stop == StopReason::transform_converged || res.stop == StopReason::rmse_converged;
+
+  const auto tc = Clock::now();
+  detail::find_correspondences(pts, nrm, T, scan, gate, options.threads, c);
+  res.timing.correspondences_ms += ms_since(tc);
+  res.correspondences = c.count;
+  res.fitness = static_cast<double>(c.count) / static_cast<double>(pts.size());
+  res.rmse_mm = detail::rmse_of(c);
+  if (c.count == 0) {
+    res.stop = StopReason::no_overlap;
+    res.converged = false;
+  } else {
+    detail::robust_weights(c, options);
+    res.conditioning = detail::conditioning_of(c, options.weak_direction_ratio);
+  }
+  char buf[256];
+  switch (res.stop) {
+    case StopReason::transform_converged:
+      std::snprintf(buf, sizeof buf, "converged: last step < %g° and < %g mm after %d iterations",
+                    options.rotation_epsilon_deg, options.translation_epsilon_mm, res.iterations);
+      break;
+    case StopReason::rmse_converged:
+      std::snprintf(buf, sizeof buf, "converged: relative RMSE change < %g after %d iterations",
+                    options.relative_rmse_epsilon, res.iterations);
+      break;
+    case StopReason::max_iterations:
+      std::snprintf(buf, sizeof buf, "did not converge within %d iterations", options.max_iterations);
+      break;
+    case StopReason::no_overlap:
+      std::snprintf(buf, sizeof buf, "no overlap: no CAD sample point has scan surface within %g mm", gate);
+      break;
+    case StopReason::degenerate:
+      std::snprintf(buf, sizeof buf, "degenerate: the correspondences do not determine a pose");
+      break;
+  }
+  res.stop_message = buf;
+  for (const auto& w : res.conditioning.weak)
+    res.warnings.push_back("weakly constrained: " + w.description + "; the scan does not fix the pose in this direction");
+  if (res.stop != StopReason::no_overlap && res.fitness < 0.3) {
+    std::snprintf(buf, sizeof buf, "low fitness: only %.0f%% of the CAD sample has scan surface within %g mm",
+                  100 * res.fitness, gate);
+    res.warnings.emplace_back(buf);
+  }
+  res.timing.total_ms = ms_since(t0);
+  return res;
+}
+
+}  // namespace seampath::registration

@@ -1,0 +1,112 @@
+// Correspondences of one ICP iteration: every sample point transformed and matched to the
+// scanned surface (point-to-surface, as the global RMSE), in parallel chunks over the
+// spatially sorted sample; then robust weights (Tukey or Huber, scale from the MAD).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+
+#include "icp_internal.hpp"
+#include "parallel.hpp"
+
+namespace seampath::registration::detail {
+namespace {
+
+std::uint64_t spread_bits(std::uint64_t v) {  // 21 bits → every third bit of 63
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+
+}  // namespace
+
+std::vector<std::size_t> spatial_order(const std::vector<geom::Vec3>& pts) {
+  geom::Aabb box;
+  for (const auto& p : pts) box.extend(p);
+  const double extent = std::max(box.extent().maxCoeff(), 1e-12);
+  const double scale = static_cast<double>((1u << 21) - 1) / extent;
+  std::vector<std::uint64_t> code(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Eigen::Vector3d g = (pts[i] - box.min) * scale;
+    code[i] = spread_bits(static_cast<std::uint64_t>(g.x())) | spread_bits(static_cast<std::uint64_t>(g.y())) << 1 |
+              spread_bits(static_cast<std::uint64_t>(g.z())) << 2;
+  }
+  std::vector<std::size_t> order(pts.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return code[a] < code[b]; });
+  return order;
+}
+
+void find_correspondences(const std::vector<geom::Vec3>& pts, const std::vector<geom::Vec3>& normals,
+                          const Eigen::Isometry3d& T, const ScanSurface& scan, double gate_mm, unsigned threads,
+                          Correspondences& out) {
+  const std::size_t n = pts.size();
+  out.p.resize(n), out.q.resize(n), out.np.resize(n), out.nq.resize(n), out.d.resize(n), out.valid.resize(n);
+  out.w.assign(n, 0.0);
+  const Eigen::Matrix3d R = T.linear();
+  const bool has_normals = normals.size() == n;
+  std::vector<std::size_t> counts(resolve_threads(threads, n), 0);
+  parallel_chunks(n, threads, [&](unsigned k, std::size_t b, std::size_t e) {
+    std::size_t c = 0;
+    for (std::size_t i = b; i < e; ++i) {
+      const geom::Vec3 p = T * pts[i];
+      const SurfaceMatch m = scan.closest(p, gate_mm);
+      out.p[i] = p;
+      out.valid[i] = m.found ? 1 : 0;
+      out.np[i] = has_normals ? geom::Vec3(R * normals[i]) : geom::Vec3::Zero();
+      if (!m.found) continue;
+      out.q[i] = m.point;
+      out.nq[i] = m.normal;
+      out.d[i] = m.distance_mm;
+      ++c;
+    }
+    counts[k] = c;
+  });
+  out.count = std::accumulate(counts.begin(), counts.end(), std::size_t{0});
+}
+
+double rmse_of(const Correspondences& c) {
+  double sum = 0;
+  for (std::size_t i = 0; i < c.d.size(); ++i)
+    if (c.valid[i]) sum += c.d[i] * c.d[i];
+  return c.count ? std::sqrt(sum / static_cast<double>(c.count)) : 0.0;
+}
+
+double robust_weights(Correspondences& c, const IcpOptions& o) {
+  const std::size_t n = c.d.size();
+  double scale = o.kernel_scale_mm;
+  if (o.kernel != RobustKernel::none && scale <= 0) {
+    std::vector<double> r;
+    r.reserve(c.count);
+    for (std::size_t i = 0; i < n; ++i)
+      if (c.valid[i]) r.push_back(c.d[i]);
+    const auto mid = r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2);
+    std::nth_element(r.begin(), mid, r.end());
+    const double sigma = 1.4826 * (r.empty() ? 0.0 : *mid);  // robust σ from the MAD about 0
+    scale = (o.kernel == RobustKernel::tukey ? 4.685 : 1.345) * sigma;
+    scale = std::clamp(scale, o.min_kernel_scale_mm, std::max(o.min_kernel_scale_mm, o.max_correspondence_mm));
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!c.valid[i]) {
+      c.w[i] = 0;
+      continue;
+    }
+    const double x = c.d[i];
+    switch (o.kernel) {
+      case RobustKernel::none: c.w[i] = 1; break;
+      case RobustKernel::huber: c.w[i] = x <= scale ? 1 : scale / x; break;
+      case RobustKernel::tukey: {
+        const double u = x / scale;
+        c.w[i] = u < 1 ? (1 - u * u) * (1 - u * u) : 0;
+        break;
+      }
+    }
+  }
+  return scale;
+}
+
+}  // namespace seampath::registration::detail

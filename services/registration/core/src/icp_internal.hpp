@@ -1,0 +1,43 @@
+#pragma once
+// Private: the pieces of one ICP iteration, shared by icp.cpp, icp_correspond.cpp,
+// icp_solvers.cpp and conditioning.cpp.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "seampath/registration/icp.hpp"
+
+namespace seampath::registration::detail {
+
+// Index-aligned with the (spatially sorted) sample; entries with valid == 0 are not pairs.
+struct Correspondences {
+  std::vector<geom::Vec3> p;   // T·x
+  std::vector<geom::Vec3> q;   // its point on the scanned surface
+  std::vector<geom::Vec3> np;  // R·n_x (zero when the sample has no normals)
+  std::vector<geom::Vec3> nq;  // scan normal at q
+  std::vector<double> d;       // |p − q|
+  std::vector<std::uint8_t> valid;
+  std::vector<double> w;       // robust weight (set by robust_weights)
+  std::size_t count = 0;
+};
+
+// Morton (Z-order) permutation of the points: neighbouring queries then walk the same k-d tree
+// and BVH nodes, which keeps them in cache.
+std::vector<std::size_t> spatial_order(const std::vector<geom::Vec3>& pts);
+
+void find_correspondences(const std::vector<geom::Vec3>& pts, const std::vector<geom::Vec3>& normals,
+                          const Eigen::Isometry3d& T, const ScanSurface& scan, double gate_mm, unsigned threads,
+                          Correspondences& out);
+
+double rmse_of(const Correspondences& c);
+// Fills c.w from the kernel; returns the scale used.
+double robust_weights(Correspondences& c, const IcpOptions& o);
+
+// One update ΔT (applied on the left: T ← ΔT·T), or nullopt when the system is singular.
+std::optional<Eigen::Isometry3d> solve_step(const Correspondences& c, IcpMethod method, unsigned threads);
+
+Conditioning conditioning_of(const Correspondences& c, double weak_ratio);
+
+}  // namespace seampath::registration::detail

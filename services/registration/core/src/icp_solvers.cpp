@@ -1,0 +1,146 @@
+// The three ICP updates. All are linearised about the weighted centroid c of the current pairs
+// so that the 6×6 systems are well scaled; sums run in parallel chunks and are added in chunk
+// order (deterministic for a given thread count).
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/SVD>
+
+#include "icp_internal.hpp"
+#include "parallel.hpp"
+
+namespace seampath::registration::detail {
+namespace {
+
+using geom::Vec3;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+template <class Acc, class Fn>
+Acc reduce(const Correspondences& c, unsigned threads, Fn&& add) {
+  std::vector<Acc> part(resolve_threads(threads, c.p.size()));
+  parallel_chunks(c.p.size(), threads, [&](unsigned k, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i)
+      if (c.w[i] > 0) add(part[k], i);
+  });
+  Acc total = part[0];
+  for (std::size_t k = 1; k < part.size(); ++k) total += part[k];
+  return total;
+}
+
+struct Centroids {
+  Vec3 p = Vec3::Zero(), q = Vec3::Zero();
+  double w = 0;
+  Centroids& operator+=(const Centroids& o) {
+    p += o.p, q += o.q, w += o.w;
+    return *this;
+  }
+};
+struct Normal6 {
+  Mat6 A = Mat6::Zero();
+  Vec6 b = Vec6::Zero();
+  Normal6& operator+=(const Normal6& o) {
+    A += o.A, b += o.b;
+    return *this;
+  }
+};
+struct Cross3 {
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  Cross3& operator+=(const Cross3& o) {
+    H += o.H;
+    return *this;
+  }
+};
+
+// Rotation vector → rotation (Rodrigues via AngleAxis); identity for a zero vector.
+Eigen::Matrix3d rotation_of(const Vec3& a) {
+  const double angle = a.norm();
+  return angle > 0 ? Eigen::AngleAxisd(angle, a / angle).toRotationMatrix() : Eigen::Matrix3d::Identity();
+}
+
+std::optional<Vec6> solve6(const Normal6& s) {
+  const Eigen::LDLT<Mat6> ldlt(s.A);
+  if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-14)) return std::nullopt;
+  const Vec6 x = ldlt.solve(-s.b);
+  if (!x.allFinite()) return std::nullopt;
+  return x;
+}
+
+// Paper eq. 10: argmin Σ w|R·p + t − q|², closed form (weighted Kabsch / Umeyama without scale).
+std::optional<Eigen::Isometry3d> point_to_point(const Correspondences& c, const Centroids& m, unsigned threads) {
+  const Cross3 s = reduce<Cross3>(c, threads, [&](Cross3& a, std::size_t i) {
+    a.H += c.w[i] * (c.p[i] - m.p) * (c.q[i] - m.q).transpose();
+  });
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(s.H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  if (svd.singularValues()(1) <= 1e-12 * svd.singularValues()(0)) return std::nullopt;  // collinear pairs
+  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+  D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
+  Eigen::Isometry3d dT = Eigen::Isometry3d::Identity();
+  dT.linear() = svd.matrixV() * D * svd.matrixU().transpose();
+  dT.translation() = m.q - dT.linear() * m.p;
+  return dT;
+}
+
+// Linearised n_q·(R·p + t − q) with R ≈ I + [a]×, about c: J = [(p − c)×n; n].
+std::optional<Eigen::Isometry3d> point_to_plane(const Correspondences& c, const Vec3& centre, unsigned threads) {
+  const Normal6 s = reduce<Normal6>(c, threads, [&](Normal6& a, std::size_t i) {
+    const Vec3& n = c.nq[i];
+    Vec6 J;
+    J << (c.p[i] - centre).cross(n), n;
+    a.A.selfadjointView<Eigen::Upper>().rankUpdate(J, c.w[i]);
+    a.b += c.w[i] * n.dot(c.p[i] - c.q[i]) * J;
+  });
+  Normal6 full = s;
+  full.A = s.A.selfadjointView<Eigen::Upper>();
+  const auto x = solve6(full);
+  if (!x) return std::nullopt;
+  Eigen::Isometry3d dT = Eigen::Isometry3d::Identity();
+  dT.linear() = rotation_of(x->head<3>());
+  dT.translation() = centre + x->tail<3>() - dT.linear() * centre;
+  return dT;
+}
+
+// Paper eq. 9, Rusinkiewicz 2019: (R·p − R⁻¹·q)·(n_p + n_q) with both points rotated by half the
+// angle; linearised in ã = a·tan θ, t̃ = t / cos θ, applied as R·T(t)·R about c.
+std::optional<Eigen::Isometry3d> symmetric(const Correspondences& c, const Vec3& centre, unsigned threads) {
+  const Normal6 s = reduce<Normal6>(c, threads, [&](Normal6& a, std::size_t i) {
+    const Vec3 nq = c.nq[i].dot(c.np[i]) < 0 ? Vec3(-c.nq[i]) : c.nq[i];
+    const Vec3 n = c.np[i] + nq;
+    if (n.squaredNorm() < 1e-12) return;
+    Vec6 J;
+    J << ((c.p[i] - centre) + (c.q[i] - centre)).cross(n), n;
+    a.A.selfadjointView<Eigen::Upper>().rankUpdate(J, c.w[i]);
+    a.b += c.w[i] * n.dot(c.p[i] - c.q[i]) * J;
+  });
+  Normal6 full = s;
+  full.A = s.A.selfadjointView<Eigen::Upper>();
+  const auto x = solve6(full);
+  if (!x) return std::nullopt;
+  const Vec3 at = x->head<3>();
+  const double theta = std::atan(at.norm());
+  const Eigen::Matrix3d R = theta > 0 ? Eigen::AngleAxisd(theta, at.normalized()).toRotationMatrix()
+                                      : Eigen::Matrix3d::Identity();
+  const Vec3 t = x->tail<3>() * std::cos(theta);
+  Eigen::Isometry3d dT = Eigen::Isometry3d::Identity();
+  dT.linear() = R * R;
+  dT.translation() = centre + R * t - R * R * centre;  // x ↦ c + R·(R·(x − c) + t)
+  return dT;
+}
+
+}  // namespace
+
+std::optional<Eigen::Isometry3d> solve_step(const Correspondences& c, IcpMethod method, unsigned threads) {
+  const Centroids m = reduce<Centroids>(c, threads, [&](Centroids& a, std::size_t i) {
+    a.p += c.w[i] * c.p[i], a.q += c.w[i] * c.q[i], a.w += c.w[i];
+  });
+  if (!(m.w > 0)) return std::nullopt;
+  const Centroids mean{m.p / m.w, m.q / m.w, 1};
+  switch (method) {
+    case IcpMethod::point_to_point: return point_to_point(c, mean, threads);
+    case IcpMethod::point_to_plane: return point_to_plane(c, mean.p, threads);
+    case IcpMethod::symmetric: return symmetric(c, mean.p, threads);
+  }
+  return std::nullopt;
+}
+
+}  // namespace seampath::registration::detail

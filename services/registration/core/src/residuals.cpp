@@ -1,0 +1,58 @@
+// Global residuals (paper §6, DESIGN.md §2): point-to-surface distance of each registered CAD
+// sample point, those without scan surface within the gate excluded and counted.
+#include "seampath/registration/residuals.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "parallel.hpp"
+#include "validation.hpp"
+
+namespace seampath::registration {
+
+ResidualStats residual_stats(const std::vector<double>& distances_mm) {
+  std::vector<double> d;
+  d.reserve(distances_mm.size());
+  for (const double x : distances_mm)
+    if (!std::isnan(x)) d.push_back(x);
+  ResidualStats s;
+  if (d.empty()) return s;
+  double sum = 0, sum2 = 0;
+  for (const double x : d) sum += x, sum2 += x * x, s.max_mm = std::max(s.max_mm, x);
+  const auto n = static_cast<double>(d.size());
+  s.mean_mm = sum / n;
+  s.rmse_mm = std::sqrt(sum2 / n);
+  // Nearest-rank percentiles: the median of an even count is the upper middle value.
+  auto rank = [&](double f) {
+    const auto k = static_cast<std::size_t>(std::clamp(std::ceil(f * n) - 1, 0.0, n - 1));
+    std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(k), d.end());
+    return d[k];
+  };
+  s.median_mm = rank(0.5);
+  s.p95_mm = rank(0.95);
+  return s;
+}
+
+tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::Vec3>& points,
+                                                        const Eigen::Isometry3d& T_scan_cad, const ScanSurface& scan,
+                                                        const ResidualOptions& options) {
+  if (auto ok = detail::validate_points(points, 1, "cad_sample.points"); !ok) return tl::unexpected(ok.error());
+  if (auto ok = validate_rigid(T_scan_cad, "transform"); !ok) return tl::unexpected(ok.error());
+  if (!(options.gate_mm > 0) || !std::isfinite(options.gate_mm))
+    return tl::unexpected(Error{ErrorCode::invalid_options, "gate_mm", "gate_mm must be a positive number"});
+  SurfaceResiduals r;
+  r.distance_mm.assign(points.size(), std::numeric_limits<double>::quiet_NaN());
+  detail::parallel_chunks(points.size(), options.threads, [&](unsigned, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      const SurfaceMatch m = scan.closest(T_scan_cad * points[i], options.gate_mm);
+      if (m.found) r.distance_mm[i] = m.distance_mm;
+    }
+  });
+  for (const double x : r.distance_mm) (std::isnan(x) ? r.excluded : r.used)++;
+  r.coverage = static_cast<double>(r.used) / static_cast<double>(points.size());
+  r.stats = residual_stats(r.distance_mm);
+  return r;
+}
+
+}  // namespace seampath::registration

@@ -1,0 +1,184 @@
+// ScanSurface: k-d tree (nanoflann) over the scan points, local planes (cloud) or the mesh's
+// triangles (Embree, in surface_mesh.cpp), and the point-to-surface query of every later step.
+#include "seampath/registration/scan_surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+
+#include "parallel.hpp"
+#include "surface_impl.hpp"
+#include "validation.hpp"
+
+namespace seampath::registration {
+namespace {
+
+using geom::Vec3;
+
+// Below this ratio of the middle to the largest PCA eigenvalue the neighbours lie on a line
+// (one stripe of a stripe scan) and their "plane" is any plane through that line.
+constexpr double kLineRatio = 1e-3;
+constexpr std::size_t kSpacingSamples = 4096;
+constexpr std::size_t kMaxCandidates = 16;
+
+void build_tree(ScanSurface::Impl& s) {
+  s.adaptor.pts = &s.cloud.points;
+  s.tree = std::make_unique<detail::KdTree>(3, s.adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  s.tree->buildIndex();
+  s.bounds = s.cloud.bbox();
+}
+
+// Local planes of a cloud, and the median k-th-neighbour distance as its spacing.
+void build_planes(ScanSurface::Impl& s, const ScanSurfaceOptions& o) {
+  const std::size_t n = s.cloud.points.size();
+  const std::size_t k = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(o.plane_neighbours, 3)), 3, n);
+  const bool given = s.cloud.has_normals();
+  s.plane_centre.resize(n);
+  s.plane_normal.resize(n);
+  s.plane_ok.assign(n, 1);
+  const std::size_t stride = std::max<std::size_t>(1, n / kSpacingSamples);
+  std::vector<double> kth((n + stride - 1) / stride, 0.0);
+  detail::parallel_chunks(n, o.threads, [&](unsigned, std::size_t b, std::size_t e) {
+    std::vector<std::size_t> idx(k);
+    std::vector<double> d2(k);
+    for (std::size_t i = b; i < e; ++i) {
+      const std::size_t found = s.tree->knnSearch(s.cloud.points[i].data(), k, idx.data(), d2.data());
+      if (i % stride == 0) kth[i / stride] = std::sqrt(d2[found - 1]);
+      Vec3 mean = Vec3::Zero();
+      for (std::size_t j = 0; j < found; ++j) mean += s.cloud.points[idx[j]];
+      mean /= static_cast<double>(found);
+      s.plane_centre[i] = mean;
+      if (given) {
+        s.plane_normal[i] = s.cloud.normals[i];
+        continue;
+      }
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      for (std::size_t j = 0; j < found; ++j) {
+        const Vec3 d = s.cloud.points[idx[j]] - mean;
+        cov += d * d.transpose();
+      }
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);  // ascending
+      s.plane_normal[i] = eig.eigenvectors().col(0).normalized();
+      s.plane_ok[i] = eig.eigenvalues()(1) > kLineRatio * eig.eigenvalues()(2) ? 1 : 0;
+    }
+  });
+  std::nth_element(kth.begin(), kth.begin() + static_cast<std::ptrdiff_t>(kth.size() / 2), kth.end());
+  s.spacing = kth[kth.size() / 2];
+}
+
+// Mesh: median edge length stands in for the spacing; area-weighted vertex normals.
+void build_mesh_extras(ScanSurface::Impl& s) {
+  auto& m = *s.mesh;
+  if (m.face_normals.size() != m.triangles.size()) geom::update_face_normals(m);
+  s.cloud.normals.assign(s.cloud.points.size(), Vec3::Zero());
+  std::vector<double> edges;
+  edges.reserve(m.triangles.size());
+  for (const auto& t : m.triangles) {
+    const Vec3& a = m.vertices[static_cast<std::size_t>(t[0])];
+    const Vec3& b = m.vertices[static_cast<std::size_t>(t[1])];
+    const Vec3& c = m.vertices[static_cast<std::size_t>(t[2])];
+    const Vec3 area_normal = (b - a).cross(c - a);  // |·| = 2 × area
+    for (int j = 0; j < 3; ++j) s.cloud.normals[static_cast<std::size_t>(t[j])] += area_normal;
+    edges.push_back((b - a).norm());
+  }
+  for (auto& nrm : s.cloud.normals)
+    if (nrm.squaredNorm() > 0) nrm.normalize();
+  if (!edges.empty()) {
+    std::nth_element(edges.begin(), edges.begin() + static_cast<std::ptrdiff_t>(edges.size() / 2), edges.end());
+    s.spacing = edges[edges.size() / 2];
+  }
+}
+
+}  // namespace
+
+tl::expected<ScanSurface, Error> ScanSurface::from_cloud(geom::PointCloud scan, const ScanSurfaceOptions& options) {
+  if (auto ok = detail::validate_points(scan.points, options.min_points, "scan.points"); !ok) return tl::unexpected(ok.error());
+  if (!scan.normals.empty() && !scan.has_normals())
+    return tl::unexpected(Error{ErrorCode::invalid_options, "scan.normals", "scan.normals must be empty or one per point"});
+  for (std::size_t i = 0; i < scan.normals.size(); ++i)
+    if (!scan.normals[i].allFinite() || scan.normals[i].squaredNorm() == 0)
+      return tl::unexpected(Error{ErrorCode::non_finite, "scan.normals[" + std::to_string(i) + "]",
+                                  "non-finite or zero normal scan.normals[" + std::to_string(i) + "]"});
+  for (auto& nrm : scan.normals) nrm.normalize();
+  if (!(options.max_lateral_mm >= 0))
+    return tl::unexpected(Error{ErrorCode::invalid_options, "max_lateral_mm", "max_lateral_mm must be >= 0"});
+  auto impl = std::make_shared<Impl>();
+  impl->cloud = std::move(scan);
+  build_tree(*impl);
+  build_planes(*impl, options);
+  impl->max_lateral = options.max_lateral_mm > 0 ? options.max_lateral_mm : 3 * impl->spacing;
+  impl->candidates = std::clamp<std::size_t>(options.plane_candidates, 1, std::min(kMaxCandidates, impl->cloud.points.size()));
+  return ScanSurface(std::move(impl));
+}
+
+tl::expected<ScanSurface, Error> ScanSurface::from_mesh(geom::TriangleMesh mesh, const ScanSurfaceOptions& options) {
+  if (auto ok = detail::validate_points(mesh.vertices, options.min_points, "scan.vertices"); !ok) return tl::unexpected(ok.error());
+  if (mesh.triangles.empty())
+    return tl::unexpected(Error{ErrorCode::invalid_mesh, "scan.triangles", "the scanned mesh has no triangles"});
+  if (const auto bad = geom::find_invalid_triangle(mesh))
+    return tl::unexpected(Error{ErrorCode::invalid_mesh, "scan.triangles[" + std::to_string(*bad) + "]",
+                                "triangle " + std::to_string(*bad) + " has a vertex index out of range"});
+  if (!(options.max_lateral_mm >= 0))
+    return tl::unexpected(Error{ErrorCode::invalid_options, "max_lateral_mm", "max_lateral_mm must be >= 0"});
+  auto impl = std::make_shared<Impl>();
+  impl->cloud.points = mesh.vertices;
+  impl->mesh = std::move(mesh);
+  build_tree(*impl);
+  build_mesh_extras(*impl);
+  impl->rays = std::make_unique<cad::RayScene>(*impl->mesh);
+  impl->max_lateral = options.max_lateral_mm > 0 ? options.max_lateral_mm : 3 * impl->spacing;
+  return ScanSurface(std::move(impl));
+}
+
+SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm) const {
+  const Impl& s = *impl_;
+  SurfaceMatch m;
+  if (s.mesh) {
+    const detail::MeshClosest c = detail::closest_on_mesh(s, p, gate_mm);
+    if (!c.found) return m;
+    const Vec3& n = s.mesh->face_normals[c.triangle];
+    const Vec3 d = p - c.point;
+    // Past the border of the scanned mesh the closest point is on a boundary edge, off to the side.
+    if ((d - d.dot(n) * n).norm() > s.max_lateral) return m;
+    const auto& tri = s.mesh->triangles[c.triangle];
+    std::size_t best = static_cast<std::size_t>(tri[0]);
+    for (int j = 1; j < 3; ++j) {
+      const auto v = static_cast<std::size_t>(tri[j]);
+      if ((s.cloud.points[v] - c.point).squaredNorm() < (s.cloud.points[best] - c.point).squaredNorm()) best = v;
+    }
+    return SurfaceMatch{true, c.point, n, d.norm(), best};
+  }
+  // The best of the nearest points' planes: near an edge the very nearest point may lie on the
+  // other face, or have a neighbourhood that straddles the edge; one a little further does not.
+  std::size_t idx[kMaxCandidates];
+  double d2[kMaxCandidates];
+  const std::size_t found = s.tree->knnSearch(p.data(), s.candidates, idx, d2);
+  if (found == 0 || std::sqrt(d2[0]) > gate_mm + s.max_lateral) return m;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < found; ++j) {
+    const std::size_t i = idx[j];
+    if (!s.plane_ok[i]) continue;
+    const Vec3& n = s.plane_normal[i];
+    const double h = (p - s.plane_centre[i]).dot(n);
+    const Vec3 to_point = p - s.cloud.points[i];
+    const double lateral = (to_point - to_point.dot(n) * n).norm();
+    if (std::abs(h) > gate_mm || lateral > s.max_lateral || std::abs(h) >= best) continue;
+    best = std::abs(h);
+    m = SurfaceMatch{true, p - h * n, n, std::abs(h), i};
+  }
+  if (m.found || s.plane_ok[idx[0]]) return m;
+  // Only line-like neighbourhoods (one stripe): the nearest point itself.
+  if (d2[0] > gate_mm * gate_mm) return m;
+  return SurfaceMatch{true, s.cloud.points[idx[0]], s.plane_normal[idx[0]], std::sqrt(d2[0]), idx[0]};
+}
+
+const geom::PointCloud& ScanSurface::cloud() const { return impl_->cloud; }
+bool ScanSurface::has_mesh() const { return impl_->mesh.has_value(); }
+const geom::Aabb& ScanSurface::bounds() const { return impl_->bounds; }
+double ScanSurface::spacing_mm() const { return impl_->spacing; }
+double ScanSurface::max_lateral_mm() const { return impl_->max_lateral; }
+
+}  // namespace seampath::registration

@@ -1,0 +1,57 @@
+#pragma once
+// Private: what a ScanSurface holds, shared by scan_surface.cpp, surface_mesh.cpp and
+// surface_line.cpp.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <nanoflann.hpp>
+
+#include "seampath/cad/ray_scene.hpp"
+#include "seampath/registration/scan_surface.hpp"
+
+namespace seampath::registration {
+
+namespace detail {
+struct PointsAdaptor {
+  const std::vector<geom::Vec3>* pts = nullptr;
+  [[nodiscard]] std::size_t kdtree_get_point_count() const { return pts->size(); }
+  [[nodiscard]] double kdtree_get_pt(std::size_t i, std::size_t dim) const {
+    return (*pts)[i][static_cast<Eigen::Index>(dim)];
+  }
+  template <class Box>
+  bool kdtree_get_bbox(Box& /*unused*/) const {
+    return false;
+  }
+};
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
+                                                   PointsAdaptor, 3, std::size_t>;
+
+// Exact closest point on the mesh within radius (Embree point query over the RayScene's BVH).
+struct MeshClosest {
+  bool found = false;
+  geom::Vec3 point = geom::Vec3::Zero();
+  std::uint32_t triangle = 0;
+};
+MeshClosest closest_on_mesh(const ScanSurface::Impl& s, const geom::Vec3& p, double radius);
+}  // namespace detail
+
+struct ScanSurface::Impl {
+  geom::PointCloud cloud;                  // scan points (mesh vertices)
+  std::optional<geom::TriangleMesh> mesh;  // with face normals
+  std::unique_ptr<cad::RayScene> rays;     // mesh only
+  detail::PointsAdaptor adaptor;
+  std::unique_ptr<detail::KdTree> tree;
+  // Local plane of each scan point (cloud only): centroid of its k neighbours and unit normal.
+  std::vector<geom::Vec3> plane_centre;
+  std::vector<geom::Vec3> plane_normal;
+  std::vector<std::uint8_t> plane_ok;  // 0: neighbourhood on a line, the plane is meaningless
+  geom::Aabb bounds;
+  double spacing = 0;
+  double max_lateral = 0;
+  std::size_t candidates = 1;  // planes compared per query (cloud only)
+
+};
+
+}  // namespace seampath::registration

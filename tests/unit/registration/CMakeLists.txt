@@ -1,0 +1,9 @@
+# One test target per concern, so that each can be built and run on its own.
+file(GLOB SEAMPATH_REG_SYNTH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_synthetic_test.cpp)
+file(GLOB SEAMPATH_REG_DATA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_data_test.cpp)
+seampath_test(registration_core_test LABEL unit
+  SOURCES ${SEAMPATH_REG_SYNTH_TESTS} test_parts.cpp
+  DEPS seampath_registration_core seampath_cad_core)
+seampath_test(registration_data_test LABEL unit TIMEOUT 300
+  SOURCES ${SEAMPATH_REG_DATA_TESTS} test_parts.cpp
+  DEPS seampath_registration_core seampath_cad_core seampath_scan_core)
