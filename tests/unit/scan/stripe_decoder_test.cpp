@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "seampath/scan/simulator.hpp"
 
@@ -208,6 +209,34 @@ TEST(StripeDecoder, DarkImageHasNoStripes) {
   auto dec = decode(img, c);
   ASSERT_FALSE(dec);
   EXPECT_EQ(dec.error().code, DecodeErrorCode::no_stripes);
+}
+
+TEST(StripeDecoder, SaturatedImageHasNoStripes) {
+  const Calibration c = calib();
+  GreyImage img;
+  img.width = c.width, img.height = c.height, img.max_level = 255;
+  img.data.assign(std::size_t(c.width) * c.height, 255);
+  auto dec = decode(img, c);
+  ASSERT_FALSE(dec);
+  EXPECT_EQ(dec.error().code, DecodeErrorCode::no_stripes);
+}
+
+TEST(StripeDecoder, StrongAmbientLightAndWeakStripes) {
+  // Ambient 120 grey levels under stripes of only 100 above it, noise σ = 2: the threshold is
+  // relative to the local background, so the plane still decodes in full and on depth (centre
+  // noise grows as σ/amplitude, so the mean error bound is that of σ = 4 at full amplitude).
+  const Calibration c = calib();
+  SimulationOptions o;
+  o.ambient = 120, o.amplitude = 100, o.noise_sigma = 2, o.seed = 5;
+  const SimulatedScan sim = simulate(plane_mesh(0, -500, 500, -500, 500), c, o);
+  const DecodedScan dec = decode_ok(sim, c);
+  const Check k = check(dec, sim, c);
+  EXPECT_EQ(k.misindexed, 0);
+  std::set<int> indices;
+  for (const auto& p : dec.points) indices.insert(p.stripe);
+  EXPECT_EQ(indices.size(), 61u);  // every stripe of the pattern (some in more than one segment)
+  EXPECT_GT(k.points, 61 * 1200);
+  EXPECT_LT(k.mean_err, 0.05);
 }
 
 TEST(StripeDecoder, WrongSizeIsRejected) {
