@@ -12,6 +12,6 @@ add_dependencies(contract_shared_endpoints ${SEAMPATH_SERVICE_BINARIES})
 add_dependencies(contract_orchestrator_artifacts seampath-orchestrator)
 seampath_test(contract_cad LABEL contract SOURCES cad_test.cpp DEPS seampath_contract_harness seampath_artifacts)
 add_dependencies(contract_cad seampath-cad)
-seampath_test(contract_scan LABEL contract SOURCES scan_test.cpp scan_merge_test.cpp
+seampath_test(contract_scan LABEL contract SOURCES scan_test.cpp scan_merge_test.cpp scan_detection_test.cpp
   DEPS seampath_contract_harness seampath_artifacts seampath_scan_core opencv_core opencv_imgcodecs)
 add_dependencies(contract_scan seampath-scan)

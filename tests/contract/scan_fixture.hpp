@@ -6,7 +6,11 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
 #include "seampath/artifacts/artifact_client.hpp"
+#include "seampath/scan/simulator.hpp"
 #include "service_test.hpp"
 
 namespace seampath::contract {
@@ -26,6 +30,25 @@ class ScanContract : public ServiceTest {
     return (*client)->get(*artifacts::ArtifactId::parse(id))->bytes;
   }
 };
+
+// scan::example_calibration() in JSON.
+inline nlohmann::json calibration() {
+  return {{"Ds", 150}, {"Dp", 400}, {"W", 4}, {"P", 1.0 / 1400}, {"v0", 511.5}, {"h0", 639.5},
+          {"width", 1280}, {"height", 1024}, {"n_min", 10}, {"n_max", 70}, {"depth_range_mm", {300, 500}}};
+}
+inline const nlohmann::json kIdentity = {{"position", {0, 0, 0}}, {"quaternion", {1, 0, 0, 0}}};
+
+// The core simulator's image of the plane x = 0 in S (depth 400 mm, all 61 stripes of [10, 70] on
+// the image) as PNG bytes.
+inline std::string simulated_plane_png(double noise_sigma) {
+  scan::SimulationOptions options;
+  options.noise_sigma = noise_sigma;
+  const auto sim = scan::simulate(scan::plane_mesh(0, -300, 300, -300, 300), scan::example_calibration(), options);
+  const cv::Mat image(sim.height, sim.width, CV_8UC1, const_cast<std::uint8_t*>(sim.image.data()));
+  std::vector<unsigned char> png;
+  EXPECT_TRUE(cv::imencode(".png", image, png));
+  return {png.begin(), png.end()};
+}
 
 // The vertices of a binary PLY whose vertex properties are all float32 (`floats` per vertex).
 inline std::vector<std::vector<float>> ply_float_rows(const std::string& ply, std::size_t floats) {

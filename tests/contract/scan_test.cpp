@@ -12,12 +12,6 @@
 namespace seampath::contract {
 namespace {
 
-nlohmann::json calibration() {
-  return {{"Ds", 150}, {"Dp", 400}, {"W", 4}, {"P", 1.0 / 1400}, {"v0", 511.5}, {"h0", 639.5},
-          {"width", 1280}, {"height", 1024}, {"n_min", 10}, {"n_max", 70}, {"depth_range_mm", {300, 500}}};
-}
-const nlohmann::json kIdentity = {{"position", {0, 0, 0}}, {"quaternion", {1, 0, 0, 0}}};
-
 TEST_F(ScanContract, XyzCloudInMetresIsPlacedInTheBaseFrameWithNaNsCounted) {
   // A 5×5 grid on the plane z = 0 (metres), one NaN line; pose shifts it by +100 mm in x.
   std::string xyz;
@@ -59,14 +53,7 @@ TEST_F(ScanContract, SimulatedPlaneDecodesToThatPlaneInTheBaseFrame) {
   // stripes of [10, 70] on the image (the decoder indexes by the pattern's ends); the image
   // travels as a PNG artifact; the robot pose moves S by +1000 mm in z, so base z = S z + 1000.
   const auto c = calibration();
-  const scan::Calibration calib = scan::example_calibration();  // the same as calibration() in JSON
-  scan::SimulationOptions sim_options;
-  sim_options.noise_sigma = 2;
-  const auto sim = scan::simulate(scan::plane_mesh(0, -300, 300, -300, 300), calib, sim_options);
-  cv::Mat image(sim.height, sim.width, CV_8UC1, const_cast<std::uint8_t*>(sim.image.data()));
-  std::vector<unsigned char> png;
-  ASSERT_TRUE(cv::imencode(".png", image, png));
-  const std::string id = store(std::string(png.begin(), png.end()), "image/png");
+  const std::string id = store(simulated_plane_png(2), "image/png");
   nlohmann::json robot = {{"position", {0, 0, 1000}}, {"quaternion", {1, 0, 0, 0}}};
   auto r = post("/v1/scans/decode", nlohmann::json{{"image", id}, {"calibration", c}, {"robot_pose", robot},
                                                    {"hand_eye", kIdentity}}.dump());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "calibration_codec.hpp"
 #include "merge_route.hpp"
 #include "request_helpers.hpp"
 #include "seampath/artifacts/error_status.hpp"
@@ -30,14 +31,6 @@ http::Response problem_for(const scan::DecodeError& e) {
     case scan::DecodeErrorCode::no_stripes: break;
   }
   return http::problem_response(422, "No stripes detected: " + e.message);
-}
-
-scan::Calibration decode_calibration(const nlohmann::json& j) {  // shapes checked by the schema
-  scan::Calibration c;
-  c.Ds = j["Ds"], c.Dp = j["Dp"], c.W = j["W"], c.P = j["P"], c.v0 = j["v0"], c.h0 = j["h0"];
-  c.width = j["width"], c.height = j["height"], c.n_min = j["n_min"], c.n_max = j["n_max"];
-  c.depth_range_mm = {j["depth_range_mm"][0].get<double>(), j["depth_range_mm"][1].get<double>()};
-  return c;
 }
 
 // Normals where absent (PCA, oriented towards the sensor), then into the base frame.
@@ -71,6 +64,7 @@ class ScanRoutes {
     if (!body) return body.error();
     const scan::Calibration calib = decode_calibration((*body)["calibration"]);
     if (auto bad = scan::validate(calib)) return field_problem("/calibration" + bad->pointer, bad->message);
+    const Detection detection = decode_detection((*body)["calibration"]);
     auto robot = geom::decode_pose_isometry((*body)["robot_pose"], "/robot_pose");
     if (!robot) return field_problem(robot.error().pointer, robot.error().message);
     auto hand_eye = geom::decode_pose_isometry((*body)["hand_eye"], "/hand_eye");
@@ -82,14 +76,16 @@ class ScanRoutes {
     const auto start = Clock::now();
     auto image = scan::read_image({reinterpret_cast<const std::uint8_t*>(blob->bytes.data()), blob->bytes.size()});
     if (!image) return problem_for(image.error());
-    auto decoded = scan::decode(*image, calib);
+    auto decoded = scan::decode(*image, calib, detection.decode);
     if (!decoded) return problem_for(decoded.error());
     geom::PointCloud cloud_S;
     for (const auto& p : decoded->points) cloud_S.points.push_back(p.p_S);
     cloud_S.normals = scan::grid_normals(*decoded, calib);
     const Eigen::Isometry3d T_base_S = *robot * *hand_eye;
     geom::PointCloud cloud = geom::transformed(std::move(cloud_S), T_base_S);
-    geom::TriangleMesh mesh = geom::transformed(scan::grid_mesh(*decoded, calib), T_base_S);
+    geom::TriangleMesh mesh_S = detection.max_depth_jump_mm ? scan::grid_mesh(*decoded, calib, *detection.max_depth_jump_mm)
+                                                            : scan::grid_mesh(*decoded, calib);
+    geom::TriangleMesh mesh = geom::transformed(std::move(mesh_S), T_base_S);
     const double total_ms = ms_since(start);
 
     auto cloud_ref = artifacts_.put(encode_decoded_ply(cloud, *decoded), "application/x-ply");
