@@ -43,14 +43,14 @@ __attribute__((target_clones("avx2", "default"))) void peak_gate(
 
 }  // namespace
 
-ColumnCentres find_centres(const GreyImage& img, int max_val, double pitch_px, double threshold, double residual_abs,
+ColumnCentres find_centres(const GreyImage& img, int max_val, double noise_sigma, double pitch_px, double threshold, double residual_abs,
                            double residual_rel, double width_ratio) {
   const int W = img.width, H = img.height;
   // Background of a peak: the mean of the two samples half a pitch above and below, which fall
   // between stripes; a two-sample estimate is cheap enough to test at every pixel.
   const int s = std::max(2, static_cast<int>(std::lround(pitch_px / 2)));
   struct Peak {
-    float row, strength, curv;  // curv: −(second difference of the log) = 1/σ² of the fitted Gaussian
+    float row, strength, curv, sd;  // curv: −(second difference of the log) = 1/σ² of the fitted Gaussian
   };
   std::vector<std::vector<Peak>> col_rows(static_cast<std::size_t>(W));
   for (auto& col : col_rows) col.reserve(static_cast<std::size_t>(H / pitch_px) + 8);  // no regrowth
@@ -62,6 +62,9 @@ ColumnCentres find_centres(const GreyImage& img, int max_val, double pitch_px, d
   for (std::size_t k = 0; k < ln2x.size(); ++k) ln2x[k] = std::log(float(std::max<std::size_t>(1, k)));
   const int twice_max = 2 * max_val + 1;
   const int thr2 = static_cast<int>(std::floor(2 * threshold));
+  // δ = ½(ln t₋ − ln t₊)/den with t = 2f − up − dn, whose noise is √6·σ: to first order
+  // sd(δ) = ½·√6·σ·√(1/t₋² + 1/t₊²)/|den|.
+  const float sd_scale = float(0.5 * std::sqrt(6.0) * noise_sigma);
   std::vector<std::uint8_t> mask(static_cast<std::size_t>(W) + 8, 0);
   for (int r = s; r < H - s; ++r) {
     const std::uint16_t *up = at(r - s), *m2 = at(r - 2), *m1 = at(r - 1), *f = at(r), *p1 = at(r + 1),
@@ -98,7 +101,7 @@ ColumnCentres find_centres(const GreyImage& img, int max_val, double pitch_px, d
           continue;
         }
         col_rows[static_cast<std::size_t>(c)].push_back(
-            {static_cast<float>(r) + delta, peak, -den});
+            {static_cast<float>(r) + delta, peak, -den, sd_scale * std::sqrt(1 / float(tm * tm) + 1 / float(tp * tp)) / -den});
       }
     }
   }
@@ -125,13 +128,13 @@ ColumnCentres find_centres(const GreyImage& img, int max_val, double pitch_px, d
     // Noise on a stripe's top can make two maxima within one stripe: of two centres closer
     // than half a pitch only the stronger is kept.
     float last = -1e9f, last_strength = 0;
-    for (auto [row, strength, curv] : col_rows[static_cast<std::size_t>(c)]) {
+    for (auto [row, strength, curv, sd] : col_rows[static_cast<std::size_t>(c)]) {
       if (curv < curv_lo || curv > curv_hi) continue;
       if (row - last < 0.5 * pitch_px) {
         if (strength <= last_strength) continue;
-        out.centres.back().row = row;
+        out.centres.back().row = row, out.centres.back().sd = sd;
       } else {
-        out.centres.push_back({row, -1});
+        out.centres.push_back({row, -1, sd});
       }
       last = row, last_strength = strength;
     }

@@ -31,8 +31,12 @@ int find_root(std::vector<int>& parent, int i) {
 
 // Centres of neighbouring columns that are each other's nearest (within the tolerance) are one
 // stripe: the index is constant along a segment.
-std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration& c, float tol, float pred_tol) {
+std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration& c, float tol, float pred_tol,
+                                   float pred_sigmas, int max_gap) {
   std::vector<Segment> segs;
+  // Segments that ended up to max_gap columns ago: a centre dropped by the shape checks (noise, a
+  // speck) must not cut its stripe in two, since every segment needs indexing of its own.
+  std::vector<int> dangling;
   const int W = static_cast<int>(cc.col_begin.size()) - 1;
   // Mutual nearest neighbours between the centres of two neighbouring columns. Both columns are
   // sorted by row, so one merge-like sweep finds each centre's nearest in the previous column,
@@ -55,6 +59,15 @@ std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration&
   };
   for (int col = 0; col < W; ++col) {
     if (col > 0) mutual_nearest(col);
+    if (max_gap > 0) {
+      std::erase_if(dangling, [&](int i) { return segs[i].last_col >= col - 1 || segs[i].last_col < col - 1 - max_gap; });
+      if (col >= 2) {
+        for (int k = cc.col_begin[col - 2]; k < cc.col_begin[col - 1]; ++k) {
+          const int i = cc.centres[k].seg;
+          if (segs[i].last_col == col - 2 && segs[i].count >= 2) dangling.push_back(i);
+        }
+      }
+    }
     for (int k = cc.col_begin[col]; k < cc.col_begin[col + 1]; ++k) {
       detail::Centre& ce = cc.centres[k];
       if (col > 0) {
@@ -66,8 +79,25 @@ std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration&
           const Segment& ps = segs[std::size_t(cc.centres[prev].seg)];
           const bool has_slope = ps.count >= 2;
           const float predicted = cc.centres[prev].row + (has_slope ? ps.slope : 0.0f);
-          if (std::abs(ce.row - predicted) <= (has_slope ? pred_tol : tol)) ce.seg = cc.centres[prev].seg;
+          // The prediction tolerance grows with the centres' noise (weak stripes, a noisy image).
+          const float sd = std::sqrt(ce.sd * ce.sd + cc.centres[prev].sd * cc.centres[prev].sd);
+          const float slope_tol = std::max(pred_tol, pred_sigmas * sd);
+          if (std::abs(ce.row - predicted) <= (has_slope ? slope_tol : tol)) ce.seg = cc.centres[prev].seg;
         }
+      }
+      if (ce.seg < 0 && !dangling.empty()) {
+        // Across a gap the extrapolation is longer: the tolerance grows with it.
+        int best = -1;
+        float best_err = 0;
+        for (int i : dangling) {
+          const Segment& ds = segs[std::size_t(i)];
+          const int step = col - ds.last_col;
+          if (step < 2) continue;  // claimed in this column already
+          const float err = std::abs(ce.row - (ds.last_row + ds.slope * float(step)));
+          const float gap_tol = std::max(pred_tol, pred_sigmas * std::sqrt(2.0f) * ce.sd) * (1 + 0.5f * float(step - 1));
+          if (err <= gap_tol && (best < 0 || err < best_err)) best = i, best_err = err;
+        }
+        ce.seg = best;
       }
       if (ce.seg < 0) {
         ce.seg = static_cast<int>(segs.size());
@@ -75,7 +105,7 @@ std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration&
       }
       Segment& s = segs[ce.seg];
       if (s.count > 0) {
-        const float step = ce.row - s.last_row;
+        const float step = (ce.row - s.last_row) / float(col - s.last_col);  // per column, also across a gap
         s.slope = s.count == 1 ? step : 0.5f * (s.slope + step);  // smoothed against centre noise
       }
       s.last_col = col, s.last_row = ce.row, ++s.count;
@@ -160,12 +190,13 @@ tl::expected<DecodedScan, DecodeError> decode(const GreyImage& img, const Calibr
   const double noise = detail::estimate_noise(img, max_val);
   const double threshold = std::max(opt.min_contrast, opt.k_noise * noise);
   detail::ColumnCentres cc =
-      detail::find_centres(img, max_val, pitch, threshold, opt.fit_residual_noise * noise + 1.0, opt.fit_residual_rel,
+      detail::find_centres(img, max_val, noise, pitch, threshold, opt.fit_residual_noise * noise + 1.0, opt.fit_residual_rel,
                            opt.width_ratio);
   out.ms_centres = ms_since(t0);
 
   t0 = Clock::now();
-  std::vector<Segment> segs = link_segments(cc, c, float(opt.link_tolerance_px), float(opt.link_prediction_tolerance_px));
+  std::vector<Segment> segs = link_segments(cc, c, float(opt.link_tolerance_px), float(opt.link_prediction_tolerance_px),
+                                           float(opt.link_prediction_sigmas), opt.max_link_gap_columns);
   const bool any = std::any_of(segs.begin(), segs.end(), [&](const Segment& s) { return s.count >= opt.min_segment_length; });
   if (!any) return tl::unexpected(DecodeError{DecodeErrorCode::no_stripes, "no stripe detected in the image"});
   index_segments(cc, segs, pitch, opt);

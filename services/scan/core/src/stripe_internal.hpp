@@ -10,6 +10,7 @@ namespace seampath::scan::detail {
 struct Centre {
   float row = 0;  // sub-pixel centre
   std::int32_t seg = -1;
+  float sd = 0;  // its standard deviation from the image noise, rows (error propagation of the fit)
 };
 
 // Centres of all columns, column after column, each column sorted by row:
@@ -27,7 +28,7 @@ double estimate_noise(const GreyImage& img, int max_val);
 // a peak whose fit mispredicts the samples at ±2 rows by more than residual_abs + residual_rel·peak
 // is dropped, and so is one whose fitted σ is off the median σ of all peaks by more than a factor
 // 1/width_ratio (width_ratio in (0, 1]).
-ColumnCentres find_centres(const GreyImage& img, int max_val, double pitch_px, double threshold, double residual_abs,
+ColumnCentres find_centres(const GreyImage& img, int max_val, double noise_sigma, double pitch_px, double threshold, double residual_abs,
                            double residual_rel, double width_ratio);
 
 }  // namespace seampath::scan::detail

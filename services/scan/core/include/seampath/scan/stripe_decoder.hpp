@@ -53,6 +53,10 @@ struct DecodeOptions {
   double link_tolerance_px = 1.5;   // max row jump between a centre and its neighbour column's
   // Once a segment has a slope: max distance of the next centre from the extrapolated row.
   double link_prediction_tolerance_px = 0.5;
+  // ... or this many standard deviations of the two centres' difference, if larger (noisy images).
+  double link_prediction_sigmas = 5.0;
+  // A segment continues across up to this many columns without a centre (dropped by the checks).
+  int max_link_gap_columns = 2;
   int min_segment_length = 8;       // shorter segments are rejected (noise, glints)
   int trim_segment_ends = 2;        // centres this close to a segment's end are not triangulated
   int min_link_votes = 5;           // columns that must agree before two segments are stacked
