@@ -27,6 +27,8 @@ TEST_F(ScanContract, XyzCloudInMetresIsPlacedInTheBaseFrameWithNaNsCounted) {
   auto out = nlohmann::json::parse(r.body);
   EXPECT_EQ(out["points"], 25);
   EXPECT_EQ(out["report"]["dropped_non_finite"], 1);
+  EXPECT_FALSE(out.contains("mesh"));  // ingestion keeps no grid to triangulate
+  EXPECT_EQ(out["report"]["mesh_reason"], "unorganised cloud");
   const std::string ply = read_back(out["cloud"]);
   const std::size_t header = ply.find("end_header\n") + 11;
   ASSERT_EQ(ply.size() - header, 25u * 6 * sizeof(float));

@@ -164,7 +164,9 @@ class ScanRoutes {
     if (!ref) return artifacts::problem_for(ref.error());
     return service::json_ok(200, {{"cloud", ref->id.str()},
                                   {"points", cloud.points.size()},
+                                  // No grid survives read_cloud, and no surface is guessed from scattered points.
                                   {"report", {{"dropped_non_finite", read->dropped_non_finite},
+                                              {"mesh_reason", "unorganised cloud"},
                                               {"timing_ms", {{"total", total_ms}}}}}});
   }
 
