@@ -116,12 +116,12 @@ TEST(IcpConditioning, BoxCornerIsFullyConstrained) {
   ASSERT_TRUE(surface);
   const auto r = register_icp(s.cad, *surface, s.T_true, options_for(IcpMethod::point_to_plane));
   ASSERT_TRUE(r);
-  std::printf("corner: eigenvalue ratio %.3g (threshold 1e-2), eigenvalues", r->conditioning.ratio);
+  std::printf("corner: eigenvalue ratio %.3g (threshold 0.05), eigenvalues", r->conditioning.ratio);
   for (int k = 0; k < 6; ++k) std::printf(" %.3g", r->conditioning.eigenvalues(k));
   std::printf("\n");
   EXPECT_TRUE(r->conditioning.weak.empty());
   EXPECT_TRUE(r->warnings.empty());
-  EXPECT_GT(r->conditioning.ratio, 1e-2);
+  EXPECT_GT(r->conditioning.ratio, 0.05);
 }
 
 TEST(Residuals, GlobalRmseOfTheTruePoseIsTheNoise) {

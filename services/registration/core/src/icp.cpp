@@ -155,7 +155,7 @@ tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, 
   }
   res.stop_message = buf;
   for (const auto& w : res.conditioning.weak)
-    res.warnings.push_back("weakly constrained: " + w.description + "; the scan does not fix the pose in this direction");
+    res.warnings.push_back("weakly constrained: " + w.description + ": the scan constrains the pose only weakly along it");
   if (res.stop != StopReason::no_overlap && res.fitness < 0.3) {
     std::snprintf(buf, sizeof buf, "low fitness: only %.0f%% of the CAD sample has scan surface within %g mm",
                   100 * res.fitness, gate);

@@ -43,7 +43,7 @@ struct IcpOptions {
   double relative_rmse_epsilon = 1e-6;
   std::size_t min_points = 10;         // fewer sample points → too_few_points
   double unit_ratio_limit = 100;       // extent ratio beyond which the units are suspect
-  double weak_direction_ratio = 1e-2;  // conditioning: λ/λmax below this = unconstrained
+  double weak_direction_ratio = 0.05;  // conditioning: λ/λmax below this = weakly constrained
   unsigned threads = 0;                // 0 = one per core
 };
 
