@@ -10,6 +10,7 @@
 #include "seampath/registration/icp.hpp"
 #include "seampath/registration/residuals.hpp"
 #include "seampath/registration/verdict.hpp"
+#include "seampath/registration/verify.hpp"
 #include "test_parts.hpp"
 
 namespace seampath::registration {
@@ -161,6 +162,28 @@ TEST(Verdict, CorrectionCapAndThresholdsNameTheirCulprits) {
   pts[1].deviation_mm = 0.2;
   EXPECT_EQ(decide(0.3, pts).verdict, Verdict::proceed);
   EXPECT_EQ(decide(0.3, {}).reasons[0].code, ReasonCode::no_control_points);
+}
+
+TEST(Verify, OneCallMatchesTheStepsAndFlagsNoOverlap) {
+  const Vec3 view(0.35, 0.45, -1);
+  const geom::TriangleMesh mesh = test::plate_part();
+  const geom::PointCloud cad = test::visible_sample(mesh, view, 5000, 1);
+  const auto surface = ScanSurface::from_cloud(test::make_scan(test::visible_sample(mesh, view, 20000, 2),
+                                                               Eigen::Isometry3d::Identity(), 0.05, 3));
+  ASSERT_TRUE(surface);
+  const auto cps = frames({{Vec3(0, -5, 60), Vec3(0, 1, 0)}, {Vec3(30, -40, 0), Vec3(0, 0, -1)}}, 30);
+  const auto v = verify(cad, *surface, cps);
+  ASSERT_TRUE(v) << v.error().message;
+  std::printf("verify: %d iterations, global rmse %.3f mm, local %.3f mm, %s, %.1f ms\n", v->icp.iterations,
+              v->verdict.global_rmse_mm, v->verdict.local_rmse_mm, to_string(v->verdict.verdict), v->total_ms);
+  EXPECT_EQ(v->verdict.verdict, Verdict::proceed);
+  EXPECT_EQ(v->control_points.size(), 2u);
+  EXPECT_DOUBLE_EQ(v->verdict.global_rmse_mm, v->residuals.stats.rmse_mm);
+  const auto far = verify(cad, *surface, cps, test::make_pose(Vec3::UnitZ(), 0, Vec3(0, 0, 500)));
+  ASSERT_TRUE(far);
+  EXPECT_EQ(far->icp.stop, StopReason::no_overlap);
+  EXPECT_EQ(far->verdict.verdict, Verdict::flagged);
+  EXPECT_EQ(far->verdict.reasons[0].code, ReasonCode::not_registered);
 }
 
 }  // namespace
