@@ -133,7 +133,9 @@ TEST_F(ScanContract, MergeErrorsPointAtThePatch) {
   r = post("/v1/scans/merge", nlohmann::json{{"patches", {{{"cloud", good}}, {{"cloud", "sha256:123"}}}}}.dump());
   ASSERT_TRUE(is_problem(r, 422));
   EXPECT_EQ(pointer(r), "/patches/1/cloud");
-  EXPECT_TRUE(is_problem(post("/v1/scans/merge", nlohmann::json{{"patches", {{{"cloud", "sha256:" + std::string(64, 'c')}}}}}.dump()), 404));
+  r = post("/v1/scans/merge", nlohmann::json{{"patches", {{{"cloud", good}}, {{"cloud", "sha256:" + std::string(64, 'c')}}}}}.dump());
+  ASSERT_TRUE(is_problem(r, 404));
+  EXPECT_EQ(pointer(r), "/patches/1/cloud");
 
   const std::string unreadable = store("ply\nformat binary_little_endian 1.0\nelement vertex 5\nend_header\n", "application/x-ply");
   r = post("/v1/scans/merge", nlohmann::json{{"patches", {{{"cloud", good}}, {{"cloud", good}}, {{"cloud", unreadable}}}}}.dump());

@@ -44,7 +44,9 @@ TEST_F(ScanContract, XyzCloudInMetresIsPlacedInTheBaseFrameWithNaNsCounted) {
 
 TEST_F(ScanContract, CloudErrorsAreProblems) {
   EXPECT_TRUE(is_problem(post("/v1/scans/cloud", nlohmann::json{{"cloud", store("nan nan nan\n", "text/plain")}, {"format", "xyz"}}.dump()), 422));
-  EXPECT_TRUE(is_problem(post("/v1/scans/cloud", nlohmann::json{{"cloud", "sha256:" + std::string(64, 'e')}}.dump()), 404));
+  auto missing = post("/v1/scans/cloud", nlohmann::json{{"cloud", "sha256:" + std::string(64, 'e')}}.dump());
+  ASSERT_TRUE(is_problem(missing, 404));
+  EXPECT_EQ(nlohmann::json::parse(missing.body)["errors"][0]["pointer"], "/cloud");
   EXPECT_TRUE(is_problem(post("/v1/scans/cloud", R"({"cloud": 5})"), 422));
   EXPECT_TRUE(is_problem(post("/v1/scans/cloud", R"({"cloud": )"), 400));
   EXPECT_TRUE(is_problem(post("/v1/scans/cloud", "{}", "text/plain"), 415));

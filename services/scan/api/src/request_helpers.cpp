@@ -30,7 +30,13 @@ tl::expected<scan::CloudRead, http::Response> read_cloud_input(artifacts::Artifa
                                                                const nlohmann::json& spec,
                                                                const std::string& at) {
   const double mm_per_unit = cad::mm_per_unit(*cad::parse_units(spec.value("units", "mm")));  // schema: mm, m, in
-  auto blob = artifacts.get(*artifacts::ArtifactId::parse(spec["cloud"].get<std::string>()));  // schema: an id
+  const std::string id = spec["cloud"].get<std::string>();
+  auto blob = artifacts.get(*artifacts::ArtifactId::parse(id));  // schema: an id
+  if (!blob && blob.error().code == artifacts::ErrorCode::not_found) {
+    // Say which member named it (a merge has many); the store's own message may name its paths.
+    return tl::unexpected(http::problem_response(artifacts::http_status(blob.error().code), "No artifact " + id,
+                                                 {{at + "/cloud", "no such artifact"}}));
+  }
   if (!blob) return tl::unexpected(artifacts::problem_for(blob.error()));
   auto read = scan::read_cloud(blob->bytes, cloud_format(spec.value("format", "")), mm_per_unit);
   if (!read) return tl::unexpected(http::field_problem(at + "/cloud", read.error().message));

@@ -26,7 +26,8 @@ tl::expected<Eigen::Isometry3d, http::Response> optional_pose(const nlohmann::js
                                                               const std::string& at);
 
 // spec["cloud"] fetched and parsed with spec's optional "format" (default: detect) and "units"
-// (default mm); 404 etc. for the artifact, 422 naming at/cloud for bytes that are no cloud.
+// (default mm); 404 naming at/cloud for a missing artifact, other store errors as
+// artifacts::problem_for, 422 naming at/cloud for bytes that are no cloud.
 tl::expected<scan::CloudRead, http::Response> read_cloud_input(artifacts::ArtifactClient& artifacts,
                                                                const nlohmann::json& spec,
                                                                const std::string& at);
