@@ -49,6 +49,18 @@ TEST(CloudVoxel, DenseTenByTenGridAtOneMillimetre) {
   }
 }
 
+// Coordinates whose voxel index leaves int64 (a bad file, not a scan) must still land in voxels
+// of their own side: ±1e30 averaged together would invent a point at the origin.
+TEST(CloudVoxel, FarOutPointsDoNotMergeAcrossTheOrigin) {
+  geom::PointCloud c;
+  c.points = {{1e30, 0, 0}, {-1e30, 0, 0}, {0.5, 0.5, 0.5}};
+  const geom::PointCloud d = voxel_downsample(c, 1.0);
+  ASSERT_EQ(d.points.size(), 3u);
+  EXPECT_EQ(d.points[0].x(), 1e30);
+  EXPECT_EQ(d.points[1].x(), -1e30);
+  EXPECT_EQ(d.points[2], geom::Vec3(0.5, 0.5, 0.5));
+}
+
 // Two copies of one plane patch (sensor 100 mm above it, at the patch origin); the second pose is
 // off by 2 mm along the plane normal. ICP must find the −2 mm correction. Only the normal
 // component is observable on a plane, so only it (and a small rotation) is required.

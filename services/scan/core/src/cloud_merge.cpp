@@ -3,6 +3,7 @@
 // re-normalised), works in double, and needs no PCL filters component.
 #include "seampath/scan/cloud_merge.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -19,11 +20,20 @@ struct VoxelKey {
 
 struct VoxelHash {
   std::size_t operator()(const VoxelKey& k) const {
-    // Large primes (Teschner et al. 2003) spread neighbouring voxels over the buckets.
-    return static_cast<std::size_t>(k.x * 73856093LL) ^ static_cast<std::size_t>(k.y * 19349663LL) ^
-           static_cast<std::size_t>(k.z * 83492791LL);
+    // Large primes (Teschner et al. 2003) spread neighbouring voxels over the buckets; unsigned,
+    // so that the products wrap instead of overflowing.
+    return static_cast<std::size_t>(static_cast<std::uint64_t>(k.x) * 73856093ULL) ^
+           static_cast<std::size_t>(static_cast<std::uint64_t>(k.y) * 19349663ULL) ^
+           static_cast<std::size_t>(static_cast<std::uint64_t>(k.z) * 83492791ULL);
   }
 };
+
+// floor(p / voxel) of a point far outside any cell (an XYZ file may hold 1e300) does not fit an
+// int64, and casting it would be undefined; such points share the outermost voxels instead.
+std::int64_t voxel_index(double q) {
+  constexpr double kLimit = 4.0e18;  // < 2^63
+  return static_cast<std::int64_t>(std::clamp(q, -kLimit, kLimit));
+}
 
 void append(geom::PointCloud& to, const geom::PointCloud& from) {
   to.points.insert(to.points.end(), from.points.begin(), from.points.end());
@@ -41,8 +51,7 @@ geom::PointCloud voxel_downsample(const geom::PointCloud& cloud, double voxel_mm
   std::vector<std::size_t> first;  // first point of each voxel, a fallback normal
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     const geom::Vec3 q = (cloud.points[i] / voxel_mm).array().floor();
-    const VoxelKey key{static_cast<std::int64_t>(q.x()), static_cast<std::int64_t>(q.y()),
-                       static_cast<std::int64_t>(q.z())};
+    const VoxelKey key{voxel_index(q.x()), voxel_index(q.y()), voxel_index(q.z())};
     const auto [it, inserted] = slot.try_emplace(key, sum_p.size());
     if (inserted) {
       sum_p.push_back(geom::Vec3::Zero());
