@@ -9,7 +9,6 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "parallel.hpp"
 #include "surface_impl.hpp"
 #include "validation.hpp"
 
@@ -23,6 +22,7 @@ using geom::Vec3;
 constexpr double kLineRatio = 1e-3;
 constexpr std::size_t kSpacingSamples = 4096;
 constexpr std::size_t kMaxCandidates = 16;
+constexpr double kSameSurfaceCos = 0.985;  // normals within ~10°: the same surface
 
 void build_tree(ScanSurface::Impl& s) {
   s.adaptor.pts = &s.cloud.points;
@@ -31,40 +31,20 @@ void build_tree(ScanSurface::Impl& s) {
   s.bounds = s.cloud.bbox();
 }
 
-// Local planes of a cloud, and the median k-th-neighbour distance as its spacing.
-void build_planes(ScanSurface::Impl& s, const ScanSurfaceOptions& o) {
+// Lazy plane storage, and the median k-th-neighbour distance (over a subsample) as the spacing.
+void prepare_planes(ScanSurface::Impl& s, const ScanSurfaceOptions& o) {
   const std::size_t n = s.cloud.points.size();
-  const std::size_t k = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(o.plane_neighbours, 3)), 3, n);
-  const bool given = s.cloud.has_normals();
-  s.plane_centre.resize(n);
-  s.plane_normal.resize(n);
-  s.plane_ok.assign(n, 1);
+  s.plane_k = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(o.plane_neighbours, 3)), 3, n);
+  s.planes.resize(n);
+  s.state = std::make_unique<std::atomic<std::uint8_t>[]>(n);  // value-initialised: 0
   const std::size_t stride = std::max<std::size_t>(1, n / kSpacingSamples);
-  std::vector<double> kth((n + stride - 1) / stride, 0.0);
-  detail::parallel_chunks(n, o.threads, [&](unsigned, std::size_t b, std::size_t e) {
-    std::vector<std::size_t> idx(k);
-    std::vector<double> d2(k);
-    for (std::size_t i = b; i < e; ++i) {
-      const std::size_t found = s.tree->knnSearch(s.cloud.points[i].data(), k, idx.data(), d2.data());
-      if (i % stride == 0) kth[i / stride] = std::sqrt(d2[found - 1]);
-      Vec3 mean = Vec3::Zero();
-      for (std::size_t j = 0; j < found; ++j) mean += s.cloud.points[idx[j]];
-      mean /= static_cast<double>(found);
-      s.plane_centre[i] = mean;
-      if (given) {
-        s.plane_normal[i] = s.cloud.normals[i];
-        continue;
-      }
-      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      for (std::size_t j = 0; j < found; ++j) {
-        const Vec3 d = s.cloud.points[idx[j]] - mean;
-        cov += d * d.transpose();
-      }
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);  // ascending
-      s.plane_normal[i] = eig.eigenvectors().col(0).normalized();
-      s.plane_ok[i] = eig.eigenvalues()(1) > kLineRatio * eig.eigenvalues()(2) ? 1 : 0;
-    }
-  });
+  std::vector<double> kth;
+  std::vector<std::size_t> idx(s.plane_k);
+  std::vector<double> d2(s.plane_k);
+  for (std::size_t i = 0; i < n; i += stride) {
+    const std::size_t found = s.tree->knnSearch(s.cloud.points[i].data(), s.plane_k, idx.data(), d2.data());
+    kth.push_back(std::sqrt(d2[found - 1]));
+  }
   std::nth_element(kth.begin(), kth.begin() + static_cast<std::ptrdiff_t>(kth.size() / 2), kth.end());
   s.spacing = kth[kth.size() / 2];
 }
@@ -108,7 +88,7 @@ tl::expected<ScanSurface, Error> ScanSurface::from_cloud(geom::PointCloud scan, 
   auto impl = std::make_shared<Impl>();
   impl->cloud = std::move(scan);
   build_tree(*impl);
-  build_planes(*impl, options);
+  prepare_planes(*impl, options);
   impl->max_lateral = options.max_lateral_mm > 0 ? options.max_lateral_mm : 3 * impl->spacing;
   impl->candidates = std::clamp<std::size_t>(options.plane_candidates, 1, std::min(kMaxCandidates, impl->cloud.points.size()));
   return ScanSurface(std::move(impl));
@@ -151,28 +131,53 @@ SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm) const {
     }
     return SurfaceMatch{true, c.point, n, d.norm(), best};
   }
-  // The best of the nearest points' planes: near an edge the very nearest point may lie on the
-  // other face, or have a neighbourhood that straddles the edge; one a little further does not.
+  // The nearest point's plane, unless a point a little further lies on another surface (another
+  // normal) that passes closer: near an edge the very nearest point may lie on the other face.
+  // Only other surfaces compete, so on a plain face the noise of the planes is not minimised
+  // away (taking the least distance of k planes of one face would bias the RMSE low).
   std::size_t idx[kMaxCandidates];
   double d2[kMaxCandidates];
   const std::size_t found = s.tree->knnSearch(p.data(), s.candidates, idx, d2);
   if (found == 0 || std::sqrt(d2[0]) > gate_mm + s.max_lateral) return m;
+  const ScanSurface::Impl::Plane first = s.plane(idx[0]);
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t j = 0; j < found; ++j) {
     const std::size_t i = idx[j];
-    if (!s.plane_ok[i]) continue;
-    const Vec3& n = s.plane_normal[i];
-    const double h = (p - s.plane_centre[i]).dot(n);
+    const ScanSurface::Impl::Plane pl = j == 0 ? first : s.plane(i);
+    if (!pl.ok) continue;
+    if (j > 0 && first.ok && std::abs(pl.normal.dot(first.normal)) > kSameSurfaceCos) continue;
+    const double h = (p - pl.centre).dot(pl.normal);
     const Vec3 to_point = p - s.cloud.points[i];
-    const double lateral = (to_point - to_point.dot(n) * n).norm();
+    const double lateral = (to_point - to_point.dot(pl.normal) * pl.normal).norm();
     if (std::abs(h) > gate_mm || lateral > s.max_lateral || std::abs(h) >= best) continue;
     best = std::abs(h);
-    m = SurfaceMatch{true, p - h * n, n, std::abs(h), i};
+    m = SurfaceMatch{true, p - h * pl.normal, pl.normal, std::abs(h), i};
   }
-  if (m.found || s.plane_ok[idx[0]]) return m;
+  if (m.found || first.ok) return m;
   // Only line-like neighbourhoods (one stripe): the nearest point itself.
   if (d2[0] > gate_mm * gate_mm) return m;
-  return SurfaceMatch{true, s.cloud.points[idx[0]], s.plane_normal[idx[0]], std::sqrt(d2[0]), idx[0]};
+  return SurfaceMatch{true, s.cloud.points[idx[0]], first.normal, std::sqrt(d2[0]), idx[0]};
+}
+
+ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i) const {
+  std::size_t idx[64];
+  double d2[64];
+  const std::size_t k = std::min<std::size_t>(plane_k, 64);
+  const std::size_t found = tree->knnSearch(cloud.points[i].data(), k, idx, d2);
+  Plane pl;
+  for (std::size_t j = 0; j < found; ++j) pl.centre += cloud.points[idx[j]];
+  pl.centre /= static_cast<double>(found);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t j = 0; j < found; ++j) {
+    const Vec3 d = cloud.points[idx[j]] - pl.centre;
+    cov += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);  // ascending
+  pl.ok = eig.eigenvalues()(1) > kLineRatio * eig.eigenvalues()(2);
+  // The scan's own normals win where it has them (a stripe scan's come from its image grid).
+  pl.normal = cloud.has_normals() ? cloud.normals[i] : Vec3(eig.eigenvectors().col(0).normalized());
+  if (cloud.has_normals()) pl.ok = true;
+  return pl;
 }
 
 const geom::PointCloud& ScanSurface::cloud() const { return impl_->cloud; }

@@ -1,6 +1,7 @@
 #pragma once
 // Private: what a ScanSurface holds, shared by scan_surface.cpp, surface_mesh.cpp and
 // surface_line.cpp.
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -43,10 +44,29 @@ struct ScanSurface::Impl {
   std::unique_ptr<cad::RayScene> rays;     // mesh only
   detail::PointsAdaptor adaptor;
   std::unique_ptr<detail::KdTree> tree;
-  // Local plane of each scan point (cloud only): centroid of its k neighbours and unit normal.
-  std::vector<geom::Vec3> plane_centre;
-  std::vector<geom::Vec3> plane_normal;
-  std::vector<std::uint8_t> plane_ok;  // 0: neighbourhood on a line, the plane is meaningless
+  // Local plane of a scan point (cloud only): centroid of its k neighbours and unit normal.
+  struct Plane {
+    geom::Vec3 centre = geom::Vec3::Zero();
+    geom::Vec3 normal = geom::Vec3::UnitZ();
+    bool ok = false;  // false: the neighbourhood lies on a line (one stripe), the plane is meaningless
+  };
+  // Computed on first use and cached: a query touches only the scan points near the CAD sample,
+  // so a 1M-point scan does not pay for a million PCAs up front. Race-free: the thread that
+  // claims state 0 → 1 stores and publishes (→ 2); others compute their own identical copy.
+  [[nodiscard]] Plane plane(std::size_t i) const {
+    if (state[i].load(std::memory_order_acquire) == 2) return planes[i];
+    const Plane p = compute_plane(i);
+    std::uint8_t expected = 0;
+    if (state[i].compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) {
+      planes[i] = p;
+      state[i].store(2, std::memory_order_release);
+    }
+    return p;
+  }
+  [[nodiscard]] Plane compute_plane(std::size_t i) const;
+  mutable std::vector<Plane> planes;
+  mutable std::unique_ptr<std::atomic<std::uint8_t>[]> state;
+  std::size_t plane_k = 10;
   geom::Aabb bounds;
   double spacing = 0;
   double max_lateral = 0;

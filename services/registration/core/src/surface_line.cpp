@@ -50,11 +50,12 @@ LineHit cross_cloud(const ScanSurface::Impl& s, const Vec3& p, const Vec3& d, do
   };
   std::vector<Vote> votes;
   for (const std::size_t i : cand) {
-    if (!s.plane_ok[i]) continue;
-    const Vec3& n = s.plane_normal[i];
+    const ScanSurface::Impl::Plane pl = s.plane(i);
+    if (!pl.ok) continue;
+    const Vec3& n = pl.normal;
     const double cosine = n.dot(d);
     if (std::abs(cosine) < kMinCosine) continue;
-    const double t = n.dot(s.plane_centre[i] - p) / cosine;
+    const double t = n.dot(pl.centre - p) / cosine;
     if (std::abs(t) > search) continue;
     if ((p + t * d - s.cloud.points[i]).norm() <= 1.5 * r) votes.push_back({t, i});
   }
@@ -68,7 +69,8 @@ LineHit cross_cloud(const ScanSurface::Impl& s, const Vec3& p, const Vec3& d, do
     if ((p + v.t * d - x0).norm() <= r) pts.push_back(s.cloud.points[v.i]);
   for (const Vec3& q : pts) mean += q;
   mean /= static_cast<double>(pts.size());
-  Vec3 n = s.plane_normal[nearest->i];
+  const Vec3 nearest_normal = s.plane(nearest->i).normal;
+  Vec3 n = nearest_normal;
   if (pts.size() >= 3) {
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
     for (const Vec3& q : pts) cov += (q - mean) * (q - mean).transpose();
@@ -79,7 +81,7 @@ LineHit cross_cloud(const ScanSurface::Impl& s, const Vec3& p, const Vec3& d, do
   if (std::abs(cosine) < kMinCosine) return {};
   const double t = n.dot(mean - p) / cosine;
   if (std::abs(t) > search) return {};
-  if (n.dot(s.plane_normal[nearest->i]) < 0) n = -n;
+  if (n.dot(nearest_normal) < 0) n = -n;
   return LineHit{true, t, p + t * d, n};
 }
 

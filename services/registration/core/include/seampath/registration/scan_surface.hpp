@@ -5,7 +5,8 @@
 // Without one, each scan point carries the plane of its k nearest neighbours (centroid + normal,
 // from the scan's normals when it has them, else PCA), and a query returns the foot of the
 // perpendicular on the closest of its nearest points' planes: a sparse stripe scan is then not penalised for the
-// gaps between its stripes. Immutable after build; safe to query from many threads; cheap to copy.
+// gaps between its stripes. Planes are computed on first use and cached (thread-safe); otherwise
+// immutable after build; safe to query from many threads; cheap to copy (shared state).
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -19,14 +20,13 @@
 namespace seampath::registration {
 
 struct ScanSurfaceOptions {
-  int plane_neighbours = 10;      // k of the local planes (cloud only)
+  int plane_neighbours = 10;      // k of the local planes (cloud only; at most 64)
   std::size_t plane_candidates = 5;  // a query takes the closest of its n nearest points' planes (≤ 16)
   std::size_t min_points = 10;    // fewer scan points (or mesh vertices) → too_few_points
   // A surface point more than this far sideways from its scan data (past the border of the
   // scanned area, or across a hole) is not a match. 0: auto = 3 × the median distance from a
   // scan point to its k-th neighbour (about 1.5 stripe gaps on a stripe scan of k points/stripe).
   double max_lateral_mm = 0;
-  unsigned threads = 0;           // build threads (planes); 0 = one per core
 };
 
 struct SurfaceMatch {
