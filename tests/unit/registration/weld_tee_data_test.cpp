@@ -79,7 +79,9 @@ TEST(WeldTeeData, CadOntoTableScanFromNominal) {
     EXPECT_LT(std::abs(t.x()), 6.0);
     // Along the weak x direction the symmetric and point-to-point updates keep creeping (a few
     // µm per iteration), so only point-to-plane is required to meet its stopping rule.
-    if (m == IcpMethod::point_to_plane) EXPECT_TRUE(r->converged) << r->stop_message;
+    if (m == IcpMethod::point_to_plane) {
+      EXPECT_TRUE(r->converged) << r->stop_message;
+    }
     // …and the registration says so: sliding along x is the weakly constrained direction.
     ASSERT_FALSE(r->conditioning.weak.empty());
     EXPECT_TRUE(r->conditioning.weak[0].translation);
