@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "seampath/registration/coarse.hpp"
 #include "seampath/registration/icp.hpp"
 #include "seampath/registration/residuals.hpp"
 #include "test_parts.hpp"
@@ -138,6 +139,33 @@ TEST(Residuals, GlobalRmseOfTheTruePoseIsTheNoise) {
   EXPECT_GT(r->coverage, 0.8);
   EXPECT_LT(r->coverage, 0.95);  // the cropped ends are excluded, not counted
   EXPECT_GT(r->excluded, 1000u);
+}
+
+// A part placed far from nominal (35° and 120 mm off): plain ICP from nominal fails, coarse
+// alignment (FPFH + sample consensus) then ICP recovers the pose.
+TEST(CoarseAlignment, FarFromNominalThenIcp) {
+  const Scene& s = scene();
+  const Eigen::Isometry3d T_far = test::make_pose(Vec3(0.2, -0.3, 1), 35, Vec3(120, -60, 30));
+  const auto surface = ScanSurface::from_cloud(test::make_scan(test::visible_sample(s.mesh, kView, 60000, 2), T_far, 0.05, 3));
+  ASSERT_TRUE(surface);
+  const IcpOptions o = options_for(IcpMethod::point_to_plane);
+  const auto plain = register_icp(s.cad, *surface, Eigen::Isometry3d::Identity(), o);
+  ASSERT_TRUE(plain);
+  const auto coarse = coarse_align(s.cad, *surface);
+  ASSERT_TRUE(coarse) << coarse.error().message;
+  const auto fine = register_icp(s.cad, *surface, coarse->T_scan_cad, o);
+  ASSERT_TRUE(fine);
+  const auto [pdeg, pmm] = pose_difference(plain->T_scan_cad, T_far);
+  const auto [cdeg, cmm] = pose_difference(coarse->T_scan_cad, T_far);
+  const auto [fdeg, fmm] = pose_difference(fine->T_scan_cad, T_far);
+  std::printf("far placement: ICP alone %.2f deg %.1f mm (%s); coarse %.2f deg %.2f mm in %.0f ms (%s); then ICP "
+              "%.4f deg %.4f mm, %d iterations\n",
+              pdeg, pmm, to_string(plain->stop), cdeg, cmm, coarse->ms, coarse->message.c_str(), fdeg, fmm,
+              fine->iterations);
+  EXPECT_TRUE(coarse->found);
+  EXPECT_GT(pmm, 10);
+  EXPECT_LT(fdeg, 0.05);
+  EXPECT_LT(fmm, 0.05);
 }
 
 }  // namespace
