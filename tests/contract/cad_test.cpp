@@ -1,5 +1,6 @@
 // Contract of the cad service (issue 3): every route, its error cases, responses against proto-json,
 // geometry checked against values computed by hand for boxes.
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 
@@ -80,6 +81,42 @@ TEST_F(CadContract, LoadsAStoredArtifactByJsonAndSummarisesById) {
   EXPECT_EQ(g->status, 200u);
   EXPECT_TRUE(matches_schema(g->body, "cad-mesh-summary.schema.json"));
   expect_point(nlohmann::json::parse(g->body)["bbox"]["max"], 254, 254, 254);
+}
+
+TEST_F(CadContract, APoseInTheRequestPlacesTheLibraryPartInTheCell) {
+  load(kCube);
+  const std::string artifact = "sha256:" + artifacts::sha256_hex(kCube);
+  // 90° about z (q = [cos 45°, 0, 0, sin 45°]), then 100 mm along x: the 10 mm cube [0,10]³ goes
+  // to x ∈ [90, 100], y ∈ [0, 10], z ∈ [0, 10] (by hand: (x, y) → (−y + 100, x)).
+  const double c = std::sqrt(0.5);
+  const nlohmann::json pose = {{"position", {100, 0, 0}}, {"quaternion", {c, 0, 0, c}}};
+  auto r = post("/v1/meshes", nlohmann::json{{"artifact", artifact}, {"pose", pose}}.dump());
+  ASSERT_EQ(r.status, 201u) << r.body;
+  EXPECT_TRUE(matches_schema(r.body, "cad-mesh-summary.schema.json"));
+  const auto s = nlohmann::json::parse(r.body);
+  const std::string id = s["mesh_id"];
+  EXPECT_EQ(id.substr(0, 67), artifacts::sha256_hex(kCube) + "-mm");
+  EXPECT_EQ(id.substr(67, 4), "-at-");
+  expect_point(s["bbox"]["min"], 90, 0, 0, 1e-9);
+  expect_point(s["bbox"]["max"], 100, 10, 10, 1e-9);
+  // The id alone rebuilds the placed mesh (from the stored pose), and picking sees it placed.
+  auto g = client_for(*service_).request(http::Method::get, "/v1/meshes/" + id);
+  ASSERT_TRUE(g);
+  ASSERT_EQ(g->status, 200u) << g->body;
+  expect_point(nlohmann::json::parse(g->body)["bbox"]["max"], 100, 10, 10, 1e-9);
+  auto p = post("/v1/meshes/" + id + "/pick", nlohmann::json{{"rays", {ray({95, 5, 50}, {0, 0, -1})}}}.dump());
+  ASSERT_EQ(p.status, 200u) << p.body;
+  expect_point(nlohmann::json::parse(p.body)["hits"][0]["p2"], 95, 5, 10, 1e-9);
+  // The same placement, written with the opposite quaternion sign, is the same mesh.
+  const nlohmann::json flipped = {{"position", {100, 0, 0}}, {"quaternion", {-c, 0, 0, -c}}};
+  auto r2 = post("/v1/meshes", nlohmann::json{{"artifact", artifact}, {"pose", flipped}}.dump());
+  ASSERT_EQ(r2.status, 201u) << r2.body;
+  EXPECT_EQ(nlohmann::json::parse(r2.body)["mesh_id"], id);
+  // A non-unit quaternion is a field problem.
+  const nlohmann::json bad = {{"position", {0, 0, 0}}, {"quaternion", {2, 0, 0, 0}}};
+  auto r3 = post("/v1/meshes", nlohmann::json{{"artifact", artifact}, {"pose", bad}}.dump());
+  EXPECT_EQ(r3.status, 422u) << r3.body;
+  EXPECT_NE(r3.body.find("/pose/quaternion"), std::string::npos) << r3.body;
 }
 
 TEST_F(CadContract, PickGivesBoxEntryAndExactHit) {

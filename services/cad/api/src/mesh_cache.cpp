@@ -1,7 +1,11 @@
 #include "mesh_cache.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "cad_problems.hpp"
 #include "seampath/artifacts/error_status.hpp"
+#include "seampath/geometry/json_codec.hpp"
+#include "seampath/http/problem.hpp"
 
 namespace seampath::cad_api {
 
@@ -13,6 +17,10 @@ std::string MeshKey::id() const {
     out += '-';
     out += format;
   }
+  if (placement) {
+    out += "-at-";
+    out += placement->hex();
+  }
   return out;
 }
 
@@ -21,10 +29,18 @@ std::optional<MeshKey> parse_mesh_id(std::string_view id) {
   auto artifact = artifacts::ArtifactId::from_hex(id.substr(0, 64));
   if (!artifact) return std::nullopt;
   std::string_view rest = id.substr(65);
+  std::optional<artifacts::ArtifactId> placement;
+  constexpr std::size_t kAt = 4 + 64;  // "-at-" + hex
+  if (rest.size() > kAt && rest.substr(rest.size() - kAt, 4) == "-at-") {
+    auto hex = artifacts::ArtifactId::from_hex(rest.substr(rest.size() - 64));
+    if (!hex) return std::nullopt;
+    placement = *hex;
+    rest.remove_suffix(kAt);
+  }
   const std::size_t dash = rest.find('-');
   auto units = cad::parse_units(rest.substr(0, dash));
   if (!units) return std::nullopt;
-  MeshKey key{*artifact, *units, {}};
+  MeshKey key{*artifact, *units, {}, placement};
   if (dash != std::string_view::npos) {
     key.format = std::string(rest.substr(dash + 1));
     if (!cad::is_mesh_format(key.format)) return std::nullopt;
@@ -40,9 +56,23 @@ tl::expected<std::shared_ptr<const CachedMesh>, http::Response> MeshCache::build
   cad::LoadOptions options{key.format, key.units, limits_.max_triangles};
   auto loaded = cad::load_mesh(bytes, options);
   if (!loaded) return tl::make_unexpected(problem_for(loaded.error()));
+  if (key.placement) {
+    auto pose = placement_of(*key.placement);
+    if (!pose) return tl::make_unexpected(pose.error());
+    loaded->mesh = geom::transformed(std::move(loaded->mesh), *pose);
+  }
   auto mesh = std::make_shared<CachedMesh>(CachedMesh{key, std::move(*loaded), nullptr});
   mesh->scene = std::make_unique<cad::RayScene>(mesh->loaded.mesh);
   return std::shared_ptr<const CachedMesh>(std::move(mesh));
+}
+
+tl::expected<Eigen::Isometry3d, http::Response> MeshCache::placement_of(const artifacts::ArtifactId& id) const {
+  auto blob = artifacts_.get(id);
+  if (!blob) return tl::make_unexpected(artifacts::problem_for(blob.error()));
+  const auto j = nlohmann::json::parse(blob->bytes, nullptr, false);
+  auto pose = geom::decode_pose_isometry(j, "/pose");
+  if (!pose) return tl::make_unexpected(http::field_problem(pose.error().pointer, "placement " + id.str() + ": " + pose.error().message));
+  return *pose;
 }
 
 namespace {

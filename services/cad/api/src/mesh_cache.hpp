@@ -20,7 +20,10 @@ struct MeshKey {
   artifacts::ArtifactId artifact;
   cad::Units units = cad::Units::mm;
   std::string format;  // empty: detected
-  std::string id() const;  // "<artifact hex>-<units>[-<format>]"
+  // The nominal placement of a library part in the cell (base ← model), stored as a JSON pose
+  // artifact so that the id stays stateless: any instance can rebuild the placed mesh from it.
+  std::optional<artifacts::ArtifactId> placement;
+  std::string id() const;  // "<artifact hex>-<units>[-<format>][-at-<placement hex>]"
 };
 std::optional<MeshKey> parse_mesh_id(std::string_view id);
 
@@ -40,6 +43,8 @@ class MeshCache {
 
  private:
   tl::expected<std::shared_ptr<const CachedMesh>, http::Response> build(const MeshKey& key, std::string_view bytes) const;
+  // The pose stored in a placement artifact (base ← model).
+  tl::expected<Eigen::Isometry3d, http::Response> placement_of(const artifacts::ArtifactId& id) const;
   artifacts::ArtifactClient& artifacts_;
   CadLimits limits_;
   artifacts::LruCache<std::string, CachedMesh> cache_;

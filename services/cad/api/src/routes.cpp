@@ -58,7 +58,7 @@ http::Response created(const CachedMesh& m) {
 }  // namespace
 
 tl::expected<MeshKey, http::Response> CadService::key_from_raw(const http::Request& req, std::string_view media_type) {
-  MeshKey key{*artifacts::ArtifactId::from_hex(std::string(64, '0')), cad::Units::mm, {}};
+  MeshKey key{*artifacts::ArtifactId::from_hex(std::string(64, '0')), cad::Units::mm, {}, std::nullopt};
   if (auto units = req.query_param("units")) {
     auto parsed = cad::parse_units(*units);
     if (!parsed) return tl::make_unexpected(http::problem_response(400, "Query parameter units must be mm, m or in."));
@@ -79,7 +79,22 @@ http::Response CadService::load(http::Request& req) {
     auto body = service::parse_json_request(req, "cad-mesh-request.schema.json");
     if (!body) return body.error();
     MeshKey key{*artifacts::ArtifactId::parse((*body)["artifact"].get<std::string>()),
-                *cad::parse_units(body->value("units", "mm")), body->value("format", "")};
+                *cad::parse_units(body->value("units", "mm")), body->value("format", ""), std::nullopt};
+    if (body->contains("pose")) {
+      // Checked here (unit quaternion, finite) and stored in a canonical form, so that the same
+      // placement gives the same mesh id.
+      auto pose = geom::decode_pose_isometry((*body)["pose"], "/pose");
+      if (!pose) return http::field_problem(pose.error().pointer, pose.error().message);
+      // Canonical: numbers as doubles, q and −q (one rotation) as the one with w ≥ 0.
+      const auto& given = (*body)["pose"];
+      const double sign = given["quaternion"][0].get<double>() < 0 ? -1.0 : 1.0;
+      nlohmann::json canonical = {{"position", nlohmann::json::array()}, {"quaternion", nlohmann::json::array()}};
+      for (const auto& v : given["position"]) canonical["position"].push_back(v.get<double>());
+      for (const auto& v : given["quaternion"]) canonical["quaternion"].push_back(0.0 + sign * v.get<double>());
+      auto stored = artifacts_.put(canonical.dump(), "application/json");
+      if (!stored) return artifacts::problem_for(stored.error());
+      key.placement = stored->id;
+    }
     auto mesh = cache_.get(key);
     return mesh ? created(**mesh) : mesh.error();
   }
