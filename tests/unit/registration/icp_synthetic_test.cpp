@@ -141,6 +141,34 @@ TEST(Residuals, GlobalRmseOfTheTruePoseIsTheNoise) {
   EXPECT_GT(r->excluded, 1000u);
 }
 
+// A scanned mesh instead of a cloud: exact closest points on its triangles (Embree point query).
+// A scanned mesh is one-sided (what the scanner saw): the part's triangles that face the view.
+// (Against the closed CAD mesh, a web point 20 mm off locks onto the web's far face.)
+TEST(IcpMesh, RecoversKnownTransformAgainstAScannedMesh) {
+  const Scene& s = scene();
+  geom::TriangleMesh front = s.mesh;
+  front.triangles.clear();
+  for (std::size_t t = 0; t < s.mesh.triangles.size(); ++t)
+    if (s.mesh.face_normals[t].dot(kView) < 0) front.triangles.push_back(s.mesh.triangles[t]);
+  geom::update_face_normals(front);
+  const auto surface = ScanSurface::from_mesh(geom::transformed(front, s.T_true));
+  ASSERT_TRUE(surface);
+  EXPECT_TRUE(surface->has_mesh());
+  for (const IcpMethod m : {IcpMethod::point_to_plane, IcpMethod::symmetric}) {
+    const auto r = register_icp(s.cad, *surface, Eigen::Isometry3d::Identity(), options_for(m));
+    ASSERT_TRUE(r) << r.error().message;
+    const auto [deg, mm] = pose_difference(r->T_scan_cad, s.T_true);
+    std::printf("[%s, mesh] error %.5f deg %.5f mm, %d iterations (%s), rmse %.5f mm, %.1f ms\n", name(m), deg, mm,
+                r->iterations, to_string(r->stop), r->rmse_mm, r->timing.total_ms);
+    EXPECT_LT(deg, 0.01);
+    EXPECT_LT(mm, 0.01);
+    const auto g = surface_residuals(s.cad.points, r->T_scan_cad, *surface, {.gate_mm = 1});
+    ASSERT_TRUE(g);
+    EXPECT_LT(g->stats.max_mm, 0.02);  // noise-free CAD points on a noise-free mesh
+    EXPECT_EQ(g->excluded, 0u);
+  }
+}
+
 // A part placed far from nominal (35° and 120 mm off): plain ICP from nominal fails, coarse
 // alignment (FPFH + sample consensus) then ICP recovers the pose.
 TEST(CoarseAlignment, FarFromNominalThenIcp) {
