@@ -18,10 +18,12 @@ namespace {
 using geom::Vec3;
 
 // Below this ratio of the middle to the largest PCA eigenvalue the neighbours lie on a line
-// (one stripe of a stripe scan) and their "plane" is any plane through that line.
-constexpr double kLineRatio = 1e-3;
+// (one stripe of a stripe scan) and their "plane" is any plane through that line: its normal
+// would be set by the noise. A planar patch, even of an anisotropic grid, gives 0.3–1.
+constexpr double kLineRatio = 0.05;
 constexpr std::size_t kSpacingSamples = 4096;
 constexpr std::size_t kMaxCandidates = 16;
+constexpr std::size_t kMaxPlaneK = 64;
 constexpr double kSameSurfaceCos = 0.985;  // normals within ~10°: the same surface
 
 void build_tree(ScanSurface::Impl& s) {
@@ -160,23 +162,28 @@ SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm) const {
 }
 
 ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i) const {
-  std::size_t idx[64];
-  double d2[64];
-  const std::size_t k = std::min<std::size_t>(plane_k, 64);
-  const std::size_t found = tree->knnSearch(cloud.points[i].data(), k, idx, d2);
+  // On a stripe scan the k nearest points may all lie on one stripe (a line): widen the
+  // neighbourhood (4k, at most 64) so that it reaches the neighbouring stripes.
   Plane pl;
-  for (std::size_t j = 0; j < found; ++j) pl.centre += cloud.points[idx[j]];
-  pl.centre /= static_cast<double>(found);
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (std::size_t j = 0; j < found; ++j) {
-    const Vec3 d = cloud.points[idx[j]] - pl.centre;
-    cov += d * d.transpose();
+  for (const std::size_t k : {plane_k, std::min<std::size_t>(4 * plane_k, kMaxPlaneK)}) {
+    std::size_t idx[kMaxPlaneK];
+    double d2[kMaxPlaneK];
+    const std::size_t found = tree->knnSearch(cloud.points[i].data(), std::min(k, kMaxPlaneK), idx, d2);
+    pl.centre = Vec3::Zero();
+    for (std::size_t j = 0; j < found; ++j) pl.centre += cloud.points[idx[j]];
+    pl.centre /= static_cast<double>(found);
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (std::size_t j = 0; j < found; ++j) {
+      const Vec3 d = cloud.points[idx[j]] - pl.centre;
+      cov += d * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);  // ascending
+    pl.ok = eig.eigenvalues()(1) > kLineRatio * eig.eigenvalues()(2);
+    // The scan's own normals win where it has them (a stripe scan's come from its image grid).
+    pl.normal = cloud.has_normals() ? cloud.normals[i] : Vec3(eig.eigenvectors().col(0).normalized());
+    if (cloud.has_normals()) pl.ok = true;
+    if (pl.ok || found < k) break;
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);  // ascending
-  pl.ok = eig.eigenvalues()(1) > kLineRatio * eig.eigenvalues()(2);
-  // The scan's own normals win where it has them (a stripe scan's come from its image grid).
-  pl.normal = cloud.has_normals() ? cloud.normals[i] : Vec3(eig.eigenvectors().col(0).normalized());
-  if (cloud.has_normals()) pl.ok = true;
   return pl;
 }
 

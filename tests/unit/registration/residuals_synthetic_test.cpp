@@ -1,0 +1,60 @@
+// A sparse stripe scan is not penalised for the gaps between its stripes (issue 5 step 2):
+// distances go to the local plane, not to the nearest scan point.
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "seampath/registration/residuals.hpp"
+
+namespace seampath::registration {
+namespace {
+
+using geom::Vec3;
+
+// Stripes along x every 3 mm in y, a point every 0.3 mm along each, σ = 0.02 mm, on z = 0.
+geom::PointCloud stripes(bool with_normals) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> N(0, 0.02);
+  geom::PointCloud c;
+  for (double y = 0; y <= 99; y += 3)
+    for (double x = 0; x <= 99; x += 0.3) {
+      c.points.emplace_back(x + N(rng), y + N(rng), N(rng));
+      if (with_normals) c.normals.push_back(Vec3::UnitZ());
+    }
+  return c;
+}
+
+class StripeScan : public ::testing::TestWithParam<bool> {};
+
+TEST_P(StripeScan, ResidualsIgnoreTheGapsBetweenStripes) {
+  const geom::PointCloud scan = stripes(GetParam());
+  const auto surface = ScanSurface::from_cloud(scan, {.max_lateral_mm = 3});
+  ASSERT_TRUE(surface);
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> U(10, 90);
+  std::vector<Vec3> cad;
+  for (int k = 0; k < 5000; ++k) cad.emplace_back(U(rng), U(rng), 0);
+  const auto r = surface_residuals(cad, Eigen::Isometry3d::Identity(), *surface, {.gate_mm = 5});
+  ASSERT_TRUE(r);
+  // What a point-to-nearest-point distance would say (brute force over the scan).
+  double sum2 = 0;
+  for (const Vec3& p : cad) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Vec3& q : scan.points) best = std::min(best, (p - q).squaredNorm());
+    sum2 += best;
+  }
+  const double nearest_rmse = std::sqrt(sum2 / static_cast<double>(cad.size()));
+  std::printf("stripe scan (%s normals): to local planes rmse %.4f mm (p95 %.4f), to nearest points %.3f mm; coverage %.3f\n",
+              GetParam() ? "with" : "without", r->stats.rmse_mm, r->stats.p95_mm, nearest_rmse, r->coverage);
+  EXPECT_LT(r->stats.rmse_mm, 0.03);
+  EXPECT_GT(nearest_rmse, 0.5);
+  EXPECT_EQ(r->excluded, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(WithAndWithoutNormals, StripeScan, ::testing::Values(true, false));
+
+}  // namespace
+}  // namespace seampath::registration
