@@ -31,6 +31,7 @@ endif()
 add_subdirectory(proto-json)
 add_subdirectory(common)
 add_subdirectory(services)
+add_subdirectory(tools)
 
 if(SEAMPATH_BUILD_TESTS)
   enable_testing()

@@ -5,6 +5,7 @@ seampath_library(seampath_geometry
     src/types.cpp
     src/json_codec.cpp
     src/ply.cpp
+    src/primitives.cpp
   PUBLIC_DEPS
     Eigen3::Eigen
     nlohmann_json::nlohmann_json

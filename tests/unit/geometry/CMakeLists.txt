@@ -3,4 +3,5 @@ seampath_test(geometry_test LABEL unit
     types_test.cpp
     json_codec_test.cpp
     ply_test.cpp
+    primitives_test.cpp
   DEPS seampath_geometry)

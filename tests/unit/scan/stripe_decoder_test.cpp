@@ -43,12 +43,7 @@ Check check(const DecodedScan& dec, const SimulatedScan& sim, const Calibration&
   return k;
 }
 
-TriangleMesh merge(TriangleMesh a, const TriangleMesh& b) {
-  const int base = int(a.vertices.size());
-  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
-  for (const auto& t : b.triangles) a.triangles.push_back(t + Eigen::Vector3i::Constant(base));
-  return a;
-}
+using seampath::geom::merged;
 
 DecodedScan decode_ok(const SimulatedScan& sim, const Calibration& c) {
   auto dec = decode(GreyImage::from_u8(sim.width, sim.height, sim.image), c);
@@ -83,7 +78,7 @@ TEST(StripeDecoder, PlaneAtCalibrationDepth) {
 TriangleMesh tilted_box_scene() {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.rotate(Eigen::AngleAxisd(0.35, Vec3::UnitY()) * Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
-  return merge(plane_mesh(-40, -500, 500, -500, 500),
+  return merged(plane_mesh(-40, -500, 500, -500, 500),
                seampath::geom::transformed(box_mesh({-30, -60, -20}, {20, 60, 60}), T));
 }
 
@@ -120,7 +115,7 @@ TEST(StripeDecoder, TJointWithNoise) {
   SimulationOptions o;
   o.noise_sigma = 2, o.seed = 12;
   // Flange (front face d = 410) and a web standing 40 mm towards the scanner from it.
-  const TriangleMesh scene = merge(box_mesh({-30, -400, -400}, {-10, 400, 400}), box_mesh({-10, -150, 120}, {25, 150, 128}));
+  const TriangleMesh scene = merged(box_mesh({-30, -400, -400}, {-10, 400, 400}), box_mesh({-10, -150, 120}, {25, 150, 128}));
   const SimulatedScan sim = simulate(scene, c, o);
   const DecodedScan dec = decode_ok(sim, c);
   const Check k = check(dec, sim, c);
@@ -147,7 +142,7 @@ TEST(StripeDecoder, TJointSeenAtFortyFiveDegrees) {
   const Calibration c = calib();
   SimulationOptions o;
   o.noise_sigma = 2, o.seed = 13;
-  const TriangleMesh scene = merge(quad_mesh({-50, 0, -600}, {-50, 0, 600}, {100, -150, 600}, {100, -150, -600}),
+  const TriangleMesh scene = merged(quad_mesh({-50, 0, -600}, {-50, 0, 600}, {100, -150, 600}, {100, -150, -600}),
                                    quad_mesh({-50, 0, -600}, {100, 150, -600}, {100, 150, 600}, {-50, 0, 600}));
   const SimulatedScan sim = simulate(scene, c, o);
   const DecodedScan dec = decode_ok(sim, c);

@@ -16,19 +16,6 @@ double true_depth_at(const SimulatedScan& sim, double row, int col, double max_s
   return 1.0 / ((1 - t) / d0 + t / d1);
 }
 
-geom::TriangleMesh box_mesh(const geom::Vec3& lo, const geom::Vec3& hi) {
-  geom::TriangleMesh m;
-  for (int i = 0; i < 8; ++i) m.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
-  // Faces as quads (corner bits x=1, y=2, z=4), counter-clockwise seen from outside.
-  const int quads[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
-  for (const auto& q : quads) {
-    m.triangles.emplace_back(q[0], q[1], q[2]);
-    m.triangles.emplace_back(q[0], q[2], q[3]);
-  }
-  geom::update_face_normals(m);
-  return m;
-}
-
 geom::TriangleMesh plane_mesh(double x0, double y0, double y1, double z0, double z1) {
   geom::TriangleMesh m;
   m.vertices = {{x0, y0, z0}, {x0, y1, z0}, {x0, y1, z1}, {x0, y0, z1}};

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include "seampath/geometry/primitives.hpp"
 #include "seampath/geometry/types.hpp"
 #include "seampath/scan/scanner_model.hpp"
 
@@ -45,9 +46,9 @@ SimulatedScan simulate(const geom::TriangleMesh& mesh, const Calibration& calib,
 // or their depths differ by more than max_step_mm (an edge: no plane to interpolate on).
 double true_depth_at(const SimulatedScan& sim, double row, int col, double max_step_mm = 0.5);
 
-// Test scenes: an axis-aligned box (outward-facing triangles) and a quad in the plane x = x0
-// facing +x (towards the scanner), y ∈ [y0, y1], z ∈ [z0, z1].
-geom::TriangleMesh box_mesh(const geom::Vec3& min, const geom::Vec3& max);
+// Test scenes: an axis-aligned box (geom::box_mesh) and a quad in the plane x = x0 facing +x
+// (towards the scanner), y ∈ [y0, y1], z ∈ [z0, z1] (plane_mesh below).
+using geom::box_mesh;
 // The example scanner of the tests, benchmarks and demo: Ds 150, Dp 400, W 4 mm, P 1/1400,
 // 1280×1024, stripes n ∈ [10, 70] (all 61 on the image at d ≈ 400), depth range 300–500 mm.
 Calibration example_calibration();

@@ -1,0 +1,3 @@
+seampath_test(workpiece_test LABEL unit
+  SOURCES tjoint_test.cpp
+  DEPS seampath_workpiece)
