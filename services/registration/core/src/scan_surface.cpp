@@ -27,10 +27,12 @@ constexpr std::size_t kMaxPlaneK = 64;
 constexpr double kSameSurfaceCos = 0.985;  // normals within ~10°: the same surface
 
 void build_tree(ScanSurface::Impl& s) {
-  s.adaptor.pts = &s.cloud.points;
-  s.tree = std::make_unique<detail::KdTree>(3, s.adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-  s.tree->buildIndex();
   s.bounds = s.cloud.bbox();
+  s.origin = s.bounds.center();
+  s.fpoints.reserve(s.cloud.points.size());
+  for (const Vec3& p : s.cloud.points) s.fpoints.push_back((p - s.origin).cast<float>());
+  s.adaptor.pts = &s.fpoints;
+  s.tree = std::make_unique<detail::KdTree>(3, s.adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));  // builds
 }
 
 // Lazy plane storage, and the median k-th-neighbour distance (over a subsample) as the spacing.
@@ -44,7 +46,7 @@ void prepare_planes(ScanSurface::Impl& s, const ScanSurfaceOptions& o) {
   std::vector<std::size_t> idx(s.plane_k);
   std::vector<double> d2(s.plane_k);
   for (std::size_t i = 0; i < n; i += stride) {
-    const std::size_t found = s.tree->knnSearch(s.cloud.points[i].data(), s.plane_k, idx.data(), d2.data());
+    const std::size_t found = s.knn(s.cloud.points[i], s.plane_k, idx.data(), d2.data());
     kth.push_back(std::sqrt(d2[found - 1]));
   }
   std::nth_element(kth.begin(), kth.begin() + static_cast<std::ptrdiff_t>(kth.size() / 2), kth.end());
@@ -139,7 +141,7 @@ SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm) const {
   // away (taking the least distance of k planes of one face would bias the RMSE low).
   std::size_t idx[kMaxCandidates];
   double d2[kMaxCandidates];
-  const std::size_t found = s.tree->knnSearch(p.data(), s.candidates, idx, d2);
+  const std::size_t found = s.knn(p, s.candidates, idx, d2);
   if (found == 0 || std::sqrt(d2[0]) > gate_mm + s.max_lateral) return m;
   const ScanSurface::Impl::Plane first = s.plane(idx[0]);
   double best = std::numeric_limits<double>::infinity();
@@ -168,7 +170,7 @@ ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i) const {
   for (const std::size_t k : {plane_k, std::min<std::size_t>(4 * plane_k, kMaxPlaneK)}) {
     std::size_t idx[kMaxPlaneK];
     double d2[kMaxPlaneK];
-    const std::size_t found = tree->knnSearch(cloud.points[i].data(), std::min(k, kMaxPlaneK), idx, d2);
+    const std::size_t found = knn(cloud.points[i], std::min(k, kMaxPlaneK), idx, d2);
     pl.centre = Vec3::Zero();
     for (std::size_t j = 0; j < found; ++j) pl.centre += cloud.points[idx[j]];
     pl.centre /= static_cast<double>(found);

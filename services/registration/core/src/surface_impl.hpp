@@ -15,10 +15,13 @@
 namespace seampath::registration {
 
 namespace detail {
+// The k-d tree holds float copies of the points relative to the scan's centre: half the memory
+// traffic of doubles for the search, which dominates a query; distances are then recomputed in
+// double, so only the choice among near-equal neighbours sees float rounding (~1e-4 mm).
 struct PointsAdaptor {
-  const std::vector<geom::Vec3>* pts = nullptr;
+  const std::vector<Eigen::Vector3f>* pts = nullptr;
   [[nodiscard]] std::size_t kdtree_get_point_count() const { return pts->size(); }
-  [[nodiscard]] double kdtree_get_pt(std::size_t i, std::size_t dim) const {
+  [[nodiscard]] float kdtree_get_pt(std::size_t i, std::size_t dim) const {
     return (*pts)[i][static_cast<Eigen::Index>(dim)];
   }
   template <class Box>
@@ -26,7 +29,7 @@ struct PointsAdaptor {
     return false;
   }
 };
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointsAdaptor>,
                                                    PointsAdaptor, 3, std::size_t>;
 
 // Exact closest point on the mesh within radius (Embree point query over the RayScene's BVH).
@@ -42,8 +45,25 @@ struct ScanSurface::Impl {
   geom::PointCloud cloud;                  // scan points (mesh vertices)
   std::optional<geom::TriangleMesh> mesh;  // with face normals
   std::unique_ptr<cad::RayScene> rays;     // mesh only
+  geom::Vec3 origin = geom::Vec3::Zero();  // the tree's points are (p − origin) in float
+  std::vector<Eigen::Vector3f> fpoints;
   detail::PointsAdaptor adaptor;
   std::unique_ptr<detail::KdTree> tree;
+  static constexpr std::size_t kMaxK = 64;
+
+  // k nearest (k ≤ kMaxK), nearest first; d2 exact in double.
+  std::size_t knn(const geom::Vec3& p, std::size_t k, std::size_t* idx, double* d2) const {
+    const Eigen::Vector3f q = (p - origin).cast<float>();
+    float fd2[kMaxK];
+    const std::size_t n = tree->knnSearch(q.data(), std::min(k, kMaxK), idx, fd2);
+    for (std::size_t j = 0; j < n; ++j) d2[j] = (cloud.points[idx[j]] - p).squaredNorm();
+    return n;
+  }
+  // Indices of the points within r of p (unsorted, appended to out).
+  void within(const geom::Vec3& p, double r, std::vector<std::pair<std::size_t, float>>& out) const {
+    const Eigen::Vector3f q = (p - origin).cast<float>();
+    tree->radiusSearch(q.data(), static_cast<float>(r * r), out, nanoflann::SearchParams(32, 0, false));
+  }
   // Local plane of a scan point (cloud only): centroid of its k neighbours and unit normal.
   struct Plane {
     geom::Vec3 centre = geom::Vec3::Zero();

@@ -34,12 +34,11 @@ LineHit cross_cloud(const ScanSurface::Impl& s, const Vec3& p, const Vec3& d, do
   const double r = std::max(s.spacing, 1e-9);
   // Candidates: scan points within ~r of the line, gathered by radius searches along it.
   std::vector<std::size_t> cand;
-  std::vector<std::pair<std::size_t, double>> found;
-  const nanoflann::SearchParams params(32, 0, false);
+  std::vector<std::pair<std::size_t, float>> found;
   for (double t = -search; t <= search + 0.5 * r; t += r) {
     const Vec3 q = p + t * d;
     found.clear();
-    s.tree->radiusSearch(q.data(), 2.25 * r * r, found, params);
+    s.within(q, 1.5 * r, found);
     for (const auto& f : found) cand.push_back(f.first);
   }
   std::sort(cand.begin(), cand.end());
