@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "seampath/registration/control_points.hpp"
 #include "seampath/registration/residuals.hpp"
 
 namespace seampath::registration {
@@ -52,6 +53,24 @@ TEST_P(StripeScan, ResidualsIgnoreTheGapsBetweenStripes) {
   EXPECT_LT(r->stats.rmse_mm, 0.03);
   EXPECT_GT(nearest_rmse, 0.5);
   EXPECT_EQ(r->excluded, 0u);
+}
+
+// A control point whose approach line falls between two stripes still lands on the surface.
+TEST_P(StripeScan, ControlPointBetweenStripes) {
+  const auto surface = ScanSurface::from_cloud(stripes(GetParam()), {.max_lateral_mm = 3});
+  ASSERT_TRUE(surface);
+  const geom::Vec3 u = geom::Vec3(0.3, 0, -1).normalized();
+  // 1.5 mm before the plane along u, midway between the stripes y = 48 and y = 51.
+  const geom::Vec3 p2 = geom::Vec3(50, 49.5, 0) - 1.5 * u;
+  const std::vector<cad::ControlPointInput> in{{p2 - 30 * u, p2}};
+  const auto cps = cad::build_path(in, {});
+  ASSERT_TRUE(cps);
+  const auto moved = translate_control_points(*cps, Eigen::Isometry3d::Identity(), *surface);
+  ASSERT_TRUE(moved);
+  std::printf("between stripes (%s normals): deviation %.4f mm\n", GetParam() ? "with" : "without", (*moved)[0].deviation_mm);
+  ASSERT_FALSE((*moved)[0].missed);
+  // σ = 0.02 mm noise averaged over the ~25 points of two stripes near the line: ±0.02.
+  EXPECT_NEAR((*moved)[0].deviation_mm, 1.5, 0.02);
 }
 
 INSTANTIATE_TEST_SUITE_P(WithAndWithoutNormals, StripeScan, ::testing::Values(true, false));
