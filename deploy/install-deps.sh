@@ -14,6 +14,7 @@ PACKAGES=(
   libsqlite3-dev libspdlog-dev libfmt-dev libexpected-dev libssl-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev wrk docker-compose
+  libxml2-dev  # XSD validation of the export XML (tests/unit/export)
   # peers compared side by side in tests/bench (never linked into the services)
   libopen3d-dev
 )
