@@ -1,7 +1,7 @@
-# seampath_workpiece: sample workpieces for the demo job and the end-to-end tests;
-# seampath-workpiece writes one as a PLY mesh.
+# seampath_workpiece: sample workpieces and the demo cell for the sample job and the end-to-end
+# tests; seampath-workpiece writes them out (PLY mesh, cell JSON).
 seampath_library(seampath_workpiece
-  SOURCES src/tjoint.cpp
-  PUBLIC_DEPS seampath_geometry)
+  SOURCES src/tjoint.cpp src/demo_cell.cpp
+  PUBLIC_DEPS seampath_geometry seampath_scan_core)
 add_executable(seampath-workpiece src/main.cpp)
 target_link_libraries(seampath-workpiece PRIVATE seampath_workpiece seampath_warnings)

@@ -1,40 +1,57 @@
-// seampath-workpiece: writes a sample workpiece as a binary PLY mesh (millimetres).
-//   seampath-workpiece tjoint [--web-tilt-deg D] OUT.ply
+// seampath-workpiece: writes the sample workpiece and its demo cell (millimetres).
+//   seampath-workpiece tjoint [--web-tilt-deg D] [--web-skew-deg D] OUT.ply   the part as a PLY mesh
+//   seampath-workpiece cell [--deformed] OUT.json                              the demo cell (demo_cell.hpp)
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "seampath/geometry/ply.hpp"
+#include "seampath/workpiece/demo_cell.hpp"
 #include "seampath/workpiece/tjoint.hpp"
 
+namespace {
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: seampath-workpiece tjoint [--web-tilt-deg D] [--web-skew-deg D] OUT.ply\n"
+               "       seampath-workpiece cell [--deformed] OUT.json\n");
+  return 2;
+}
+
+bool number(const char* text, double& out) {
+  char* end = nullptr;
+  out = std::strtod(text, &end);
+  return end != text && *end == 0 && std::isfinite(out);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  seampath::workpiece::TJointOptions options;
-  std::string kind, out;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--web-tilt-deg") && i + 1 < argc) {
-      char* end = nullptr;
-      options.web_tilt_deg = std::strtod(argv[++i], &end);
-      if (*end) {
-        std::fprintf(stderr, "seampath-workpiece: --web-tilt-deg needs a number\n");
-        return 2;
-      }
-    } else if (kind.empty()) {
-      kind = argv[i];
-    } else if (out.empty()) {
-      out = argv[i];
+  if (argc < 3) return usage();
+  const std::string kind = argv[1], out = argv[argc - 1];
+  seampath::workpiece::TJointOptions part;
+  bool deformed = false;
+  for (int i = 2; i < argc - 1; ++i) {
+    const std::string flag = argv[i];
+    if (kind == "tjoint" && (flag == "--web-tilt-deg" || flag == "--web-skew-deg") && i + 1 < argc - 1) {
+      if (!number(argv[++i], flag == "--web-tilt-deg" ? part.web_tilt_deg : part.web_skew_deg)) return usage();
+    } else if (kind == "cell" && flag == "--deformed") {
+      deformed = true;
     } else {
-      kind.clear();
-      break;
+      return usage();
     }
   }
-  if (kind != "tjoint" || out.empty()) {
-    std::fprintf(stderr, "usage: seampath-workpiece tjoint [--web-tilt-deg D] OUT.ply\n");
-    return 2;
-  }
+  std::string bytes;
+  if (kind == "tjoint") bytes = seampath::geom::encode_ply(seampath::workpiece::tjoint_mesh(part));
+  else if (kind == "cell") bytes = seampath::workpiece::to_json(seampath::workpiece::tjoint_demo_cell(deformed)).dump(2) + "\n";
+  else return usage();
   std::ofstream file(out, std::ios::binary);
-  file << seampath::geom::encode_ply(seampath::workpiece::tjoint_mesh(options));
+  file << bytes;
   if (!file.flush()) {
     std::fprintf(stderr, "seampath-workpiece: cannot write %s\n", out.c_str());
     return 1;

@@ -17,12 +17,15 @@ struct TJointOptions {
   // A deformed part: the web leans this far towards +y about its foot on the +y side (a badly
   // tacked plate); 0 for the nominal part.
   double web_tilt_deg = 0;
+  // Another deformation: the web turned this far about the vertical line through the x = 0 end of
+  // its +y foot (tacked off its mark at the far end): the seam at x moves x·sin(skew) along y.
+  double web_skew_deg = 0;
 };
 
 // Two closed boxes (the plates), outward face normals.
 geom::TriangleMesh tjoint_mesh(const TJointOptions& options = {});
 
-// A point on the +y seam at x, and the unit bisector of the corner pointing out of it (between the
+// The point of the +y seam x mm from its x = 0 end (where the deformations put it), and the unit bisector of the corner pointing out of it (between the
 // flange top's normal +z and the web face's normal +y): the direction a torch approaches from.
 geom::Vec3 tjoint_seam_point(const TJointOptions& options, double x);
 geom::Vec3 tjoint_seam_bisector();
