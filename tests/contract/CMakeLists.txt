@@ -15,3 +15,5 @@ add_dependencies(contract_cad seampath-cad)
 seampath_test(contract_scan LABEL contract SOURCES scan_test.cpp scan_merge_test.cpp scan_detection_test.cpp
   DEPS seampath_contract_harness seampath_artifacts seampath_scan_core opencv_core opencv_imgcodecs)
 add_dependencies(contract_scan seampath-scan)
+seampath_test(contract_export LABEL contract SOURCES export_test.cpp DEPS seampath_contract_harness seampath_artifacts Eigen3::Eigen)
+add_dependencies(contract_export seampath-export)

@@ -1,0 +1,94 @@
+#include "request_codec.hpp"
+
+#include "seampath/geometry/json_codec.hpp"
+
+namespace seampath::export_api {
+namespace {
+
+using json::FieldError;
+using nlohmann::json;
+
+// Fills `pose` from j[key] when present; the pointer of an error is base/key/….
+tl::expected<void, FieldError> optional_pose(const json& j, const char* key, const std::string& base, geom::Pose& pose) {
+  if (!j.contains(key)) return {};
+  auto p = geom::decode_pose(j[key], base + "/" + key);
+  if (!p) return tl::unexpected(p.error());
+  pose = *p;
+  return {};
+}
+
+tl::expected<void, FieldError> decode_settings(const json& s, programs::Settings& out) {
+  out.program = s.value("program", out.program);
+  out.module = s.value("module", out.module);
+  if (s.contains("tool")) {
+    const json& t = s["tool"];
+    out.tool.name = t.value("name", out.tool.name);
+    if (auto r = optional_pose(t, "tcp", "/settings/tool", out.tool.tcp); !r) return r;
+    out.tool.mass_kg = t.value("mass_kg", out.tool.mass_kg);
+    if (t.contains("cog_mm")) {
+      auto c = geom::decode_point(t["cog_mm"], "/settings/tool/cog_mm");
+      if (!c) return tl::unexpected(c.error());
+      out.tool.cog_mm = *c;
+    }
+  }
+  if (s.contains("work_object")) {
+    const json& w = s["work_object"];
+    out.work_object.name = w.value("name", out.work_object.name);
+    if (auto r = optional_pose(w, "frame", "/settings/work_object", out.work_object.frame); !r) return r;
+  }
+  if (s.contains("speeds_mm_s")) {
+    const json& v = s["speeds_mm_s"];
+    out.speeds.approach = v.value("approach", out.speeds.approach);
+    out.speeds.weld = v.value("weld", out.speeds.weld);
+    out.speeds.retreat = v.value("retreat", out.speeds.retreat);
+  }
+  out.joint_speed_percent = s.value("joint_speed_percent", out.joint_speed_percent);
+  if (s.contains("blending")) {
+    const json& b = s["blending"];
+    out.blending.weld_mm = b.value("weld_mm", out.blending.weld_mm);
+    out.blending.transit_mm = b.value("transit_mm", out.blending.transit_mm);
+    out.blending.weld_cnt = b.value("weld_cnt", out.blending.weld_cnt);
+    out.blending.transit_cnt = b.value("transit_cnt", out.blending.transit_cnt);
+  }
+  if (s.contains("process") && s["process"]["arc"].get<bool>()) {
+    const json& p = s["process"];
+    programs::Process process;
+    process.seam_data = p.value("seam_data", process.seam_data);
+    process.weld_data = p.value("weld_data", process.weld_data);
+    process.arc_schedule = p.value("arc_schedule", process.arc_schedule);
+    out.process = process;
+  }
+  if (s.contains("tool_axes")) {  // the schema allows only the six signed axes
+    const json& a = s["tool_axes"];
+    if (a.contains("x")) out.tool_axes.x = *programs::parse_axis(a["x"].get<std::string>());
+    if (a.contains("z")) out.tool_axes.z = *programs::parse_axis(a["z"].get<std::string>());
+  }
+  if (s.contains("fanuc")) {
+    out.fanuc.user_frame = s["fanuc"].value("user_frame", out.fanuc.user_frame);
+    out.fanuc.user_tool = s["fanuc"].value("user_tool", out.fanuc.user_tool);
+  }
+  return {};
+}
+
+}  // namespace
+
+tl::expected<programs::ExportRequest, FieldError> decode_request(const json& body) {
+  programs::ExportRequest r;
+  const json& points = body["control_points"];
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const std::string at = "/control_points/" + std::to_string(k);
+    programs::ControlPoint c;
+    for (auto [key, pose] : {std::pair{"approach", &c.approach}, {"weld", &c.weld}, {"retreat", &c.retreat}}) {
+      auto p = geom::decode_pose(points[k][key], at + "/" + key);
+      if (!p) return tl::unexpected(p.error());
+      *pose = *p;
+    }
+    r.control_points.push_back(c);
+  }
+  for (const json& f : body["formats"]) r.formats.push_back(*programs::parse_format(f.get<std::string>()));  // schema enum
+  if (body.contains("settings"))
+    if (auto s = decode_settings(body["settings"], r.settings); !s) return tl::unexpected(s.error());
+  return r;
+}
+
+}  // namespace seampath::export_api
