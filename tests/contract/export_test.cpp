@@ -51,7 +51,7 @@ nlohmann::json three_point_body() {
                        {"frame", pose({800, -200, 650}, Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ())))}}},
       {"speeds_mm_s", {{"approach", 150}, {"weld", 8}, {"retreat", 200}}},
       {"process", {{"arc", true}, {"seam_data", "seamTee"}, {"weld_data", "weldTee"}, {"arc_schedule", 2}}}};
-  return {{"control_points", points}, {"formats", {"rapid", "krl", "ls", "xml", "json", "csv"}}, {"settings", settings}};
+  return {{"path", points}, {"formats", {"rapid", "krl", "ls", "xml", "json", "csv"}}, {"settings", settings}};
 }
 
 std::string golden(const std::string& name) {
@@ -100,7 +100,7 @@ TEST_F(ExportContract, ThreePointSeamGivesTheGoldenFilesAsArtifacts) {
 
 TEST_F(ExportContract, DefaultsNeedOnlyThePathAndTheFormats) {
   const Eigen::Quaterniond I = Eigen::Quaterniond::Identity();  // method frame = base axes, u along +x
-  nlohmann::json body = {{"control_points", {{{"approach", pose({-100, 0, 0}, I)}, {"weld", pose({0, 0, 0}, I)},
+  nlohmann::json body = {{"path", {{{"approach", pose({-100, 0, 0}, I)}, {"weld", pose({0, 0, 0}, I)},
                                               {"retreat", pose({-100, 0, 0}, I)}}}},
                          {"formats", {"rapid", "json"}}};
   auto r = post("/v1/programs", body.dump());
@@ -127,11 +127,11 @@ TEST_F(ExportContract, InvalidInputsAre422NamingTheField) {
     EXPECT_EQ(first_pointer(r), pointer) << r.body;
   };
   auto body = three_point_body();
-  body["control_points"][1]["weld"]["quaternion"] = {1, 0, 0, 0.01};
-  expect_422(body, "/control_points/1/weld/quaternion");
+  body["path"][1]["weld"]["quaternion"] = {1, 0, 0, 0.01};
+  expect_422(body, "/path/1/weld/quaternion");
   body = three_point_body();
-  body["control_points"][1]["weld"] = body["control_points"][0]["weld"];
-  expect_422(body, "/control_points/1/weld");
+  body["path"][1]["weld"] = body["path"][0]["weld"];
+  expect_422(body, "/path/1/weld");
   body = three_point_body();
   body["settings"]["program"] = "2ndSeam";
   expect_422(body, "/settings/program");
@@ -151,18 +151,18 @@ TEST_F(ExportContract, InvalidInputsAre422NamingTheField) {
   body["formats"] = {"xml", "xml"};
   expect_422(body, "/formats/1");
   body = three_point_body();
-  body["control_points"] = {body["control_points"][0]};  // an arc needs a start and an end
-  expect_422(body, "/control_points");
+  body["path"] = {body["path"][0]};  // an arc needs a start and an end
+  expect_422(body, "/path");
   body = three_point_body();
   body["settings"]["speeds_mm_s"]["weld"] = 0;
   expect_422(body, "/settings/speeds_mm_s/weld");
   body = three_point_body();
-  body.erase("control_points");
-  expect_422(body, "/control_points");
+  body.erase("path");
+  expect_422(body, "/path");
 }
 
 TEST_F(ExportContract, TransportErrorsAreProblems) {
-  EXPECT_TRUE(is_problem(post("/v1/programs", R"({"control_points": )"), 400));
+  EXPECT_TRUE(is_problem(post("/v1/programs", R"({"path": )"), 400));
   EXPECT_TRUE(is_problem(post("/v1/programs", three_point_body().dump(), "text/plain"), 415));
   EXPECT_TRUE(is_problem(get("/v1/programs"), 405));
 }

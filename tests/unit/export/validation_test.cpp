@@ -18,10 +18,10 @@ TEST(ExportValidation, TheFixtureIsValid) { EXPECT_EQ(pointer_of(testing::three_
 TEST(ExportValidation, NonFiniteNumbers) {
   auto r = testing::three_point_request();
   r.control_points[1].weld.position.y() = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(pointer_of(r), "/control_points/1/weld/position");
+  EXPECT_EQ(pointer_of(r), "/path/1/weld/position");
   r = testing::three_point_request();
   r.control_points[2].retreat.rotation.x() = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(pointer_of(r), "/control_points/2/retreat/quaternion");
+  EXPECT_EQ(pointer_of(r), "/path/2/retreat/quaternion");
   r = testing::three_point_request();
   r.settings.tool.cog_mm.z() = std::numeric_limits<double>::infinity();
   EXPECT_EQ(pointer_of(r), "/settings/tool/cog_mm");
@@ -33,7 +33,7 @@ TEST(ExportValidation, NonFiniteNumbers) {
 TEST(ExportValidation, QuaternionsMustBeUnitWithin1e6) {
   auto r = testing::three_point_request();
   r.control_points[0].approach.rotation.coeffs() *= 1 + 2e-6;
-  EXPECT_EQ(pointer_of(r), "/control_points/0/approach/quaternion");
+  EXPECT_EQ(pointer_of(r), "/path/0/approach/quaternion");
   r = testing::three_point_request();
   r.control_points[0].approach.rotation.coeffs() *= 1 + 0.5e-6;  // inside the tolerance
   EXPECT_EQ(pointer_of(r), "<accepted>");
@@ -45,10 +45,10 @@ TEST(ExportValidation, QuaternionsMustBeUnitWithin1e6) {
 TEST(ExportValidation, NoTwoConsecutiveIdenticalTargets) {
   auto r = testing::three_point_request();
   r.control_points[1].weld = r.control_points[0].weld;
-  EXPECT_EQ(pointer_of(r), "/control_points/1/weld");
+  EXPECT_EQ(pointer_of(r), "/path/1/weld");
   r = testing::three_point_request();
   r.control_points[0].approach = r.control_points[0].weld;
-  EXPECT_EQ(pointer_of(r), "/control_points/0/weld");
+  EXPECT_EQ(pointer_of(r), "/path/0/weld");
   // The same position with another orientation is a move (a reorientation), not a duplicate.
   r = testing::three_point_request();
   r.control_points[1].weld.position = r.control_points[0].weld.position;
@@ -111,10 +111,10 @@ TEST(ExportValidation, SettingsRanges) {
 TEST(ExportValidation, PathShape) {
   auto r = testing::three_point_request();
   r.control_points.clear();
-  EXPECT_EQ(pointer_of(r), "/control_points");
+  EXPECT_EQ(pointer_of(r), "/path");
   r = testing::three_point_request();
   r.control_points.resize(1);  // one weld point cannot start and end an arc
-  EXPECT_EQ(pointer_of(r), "/control_points");
+  EXPECT_EQ(pointer_of(r), "/path");
   r.settings.process.reset();
   EXPECT_EQ(pointer_of(r), "<accepted>");
   r = testing::three_point_request();

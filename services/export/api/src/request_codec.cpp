@@ -74,9 +74,9 @@ tl::expected<void, FieldError> decode_settings(const json& s, programs::Settings
 
 tl::expected<programs::ExportRequest, FieldError> decode_request(const json& body) {
   programs::ExportRequest r;
-  const json& points = body["control_points"];
+  const json& points = body["path"];
   for (std::size_t k = 0; k < points.size(); ++k) {
-    const std::string at = "/control_points/" + std::to_string(k);
+    const std::string at = "/path/" + std::to_string(k);
     programs::ControlPoint c;
     for (auto [key, pose] : {std::pair{"approach", &c.approach}, {"weld", &c.weld}, {"retreat", &c.retreat}}) {
       auto p = geom::decode_pose(points[k][key], at + "/" + key);

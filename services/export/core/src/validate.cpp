@@ -95,24 +95,24 @@ Error check_settings(const Settings& s) {
 
 std::optional<ExportError> validate(const ExportRequest& r) {
   const auto& points = r.control_points;
-  if (points.empty()) return fail("/control_points", "needs at least one control point");
+  if (points.empty()) return fail("/path", "needs at least one control point");
   for (std::size_t k = 0; k < points.size(); ++k) {
-    const std::string at = "/control_points/" + std::to_string(k);
+    const std::string at = "/path/" + std::to_string(k);
     if (auto e = check_pose(points[k].approach, at + "/approach")) return e;
     if (auto e = check_pose(points[k].weld, at + "/weld")) return e;
     if (auto e = check_pose(points[k].retreat, at + "/retreat")) return e;
   }
   // The targets in the order the robot visits them: approach 1, welds 1..N, retreat N.
-  std::vector<std::pair<const geom::Pose*, std::string>> visited = {{&points[0].approach, "/control_points/0/approach"}};
+  std::vector<std::pair<const geom::Pose*, std::string>> visited = {{&points[0].approach, "/path/0/approach"}};
   for (std::size_t k = 0; k < points.size(); ++k)
-    visited.emplace_back(&points[k].weld, "/control_points/" + std::to_string(k) + "/weld");
-  visited.emplace_back(&points.back().retreat, "/control_points/" + std::to_string(points.size() - 1) + "/retreat");
+    visited.emplace_back(&points[k].weld, "/path/" + std::to_string(k) + "/weld");
+  visited.emplace_back(&points.back().retreat, "/path/" + std::to_string(points.size() - 1) + "/retreat");
   for (std::size_t i = 1; i < visited.size(); ++i)
     if (same_target(*visited[i - 1].first, *visited[i].first))
       return fail(visited[i].second, "is the same target as the one before it (" + visited[i - 1].second + ")");
 
   if (r.settings.process && points.size() < 2)
-    return fail("/control_points", "arc welding needs at least two weld points (arc start and arc end)");
+    return fail("/path", "arc welding needs at least two weld points (arc start and arc end)");
   if (r.formats.empty()) return fail("/formats", "asks for no format");
   for (std::size_t i = 0; i < r.formats.size(); ++i)
     if (std::find(r.formats.begin(), r.formats.begin() + static_cast<long>(i), r.formats[i]) != r.formats.begin() + static_cast<long>(i))

@@ -111,7 +111,7 @@ struct ExportResult {
 };
 
 // An invalid input: `pointer` names the field in the request layout of POST /v1/programs
-// (e.g. "/control_points/1/weld/quaternion", "/settings/tool/name").
+// (e.g. "/path/1/weld/quaternion", "/settings/tool/name").
 struct ExportError {
   std::string pointer;
   std::string message;
