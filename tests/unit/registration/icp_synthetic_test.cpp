@@ -1,6 +1,7 @@
 // ICP against known transforms on a synthetic plate part (issue 5 unit tests): each method
 // recovers T; without the visibility constraint the error is worse; conditioning warnings.
 #include <cstdio>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -109,6 +110,32 @@ TEST(IcpConditioning, StraightSeamOnFlatPlatesWarnsAboutSlidingAlongIt) {
   EXPECT_TRUE(w.translation);
   EXPECT_GT(std::abs(w.axis.x()), 0.99);
   EXPECT_NE(r->warnings.front().find("translation along"), std::string::npos);
+}
+
+// With freeze_weak_directions the part keeps its initial (nominal) position along the seam and
+// every constrained direction is still recovered; without it, along-seam motion is not the data's.
+TEST(IcpConditioning, FreezingKeepsTheNominalAlongTheSeam) {
+  const geom::TriangleMesh mesh = test::plate_part(/*gusset=*/false);
+  const Vec3 view(0, 0.45, -1);
+  const geom::PointCloud cad = test::visible_sample(mesh, view, 10000, 1);
+  // True pose: 3 mm along the seam (x, unobservable), 2 mm in y, −1 mm in z, 1.5° about x.
+  const Eigen::Isometry3d T_true = test::make_pose(Vec3::UnitX(), 1.5, Vec3(3, 2, -1));
+  const auto surface = ScanSurface::from_cloud(test::make_scan(test::visible_sample(mesh, view, 30000, 2), T_true, 0.05, 3));
+  ASSERT_TRUE(surface);
+  IcpOptions o;
+  o.freeze_weak_directions = true;
+  const auto r = register_icp(cad, *surface, Eigen::Isometry3d::Identity(), o);
+  ASSERT_TRUE(r) << r.error().message;
+  const Vec3 t = r->T_scan_cad.translation();
+  const double deg = Eigen::AngleAxisd(T_true.linear().transpose() * r->T_scan_cad.linear()).angle() * 180 / std::numbers::pi;
+  std::printf("frozen seam: t = [%.4f %.4f %.4f] (truth [3 2 -1], x not observable), rotation error %.4f deg, %d it (%s)\n",
+              t.x(), t.y(), t.z(), deg, r->iterations, to_string(r->stop));
+  EXPECT_TRUE(r->converged);
+  EXPECT_NEAR(t.x(), 0, 0.05);  // kept at the nominal
+  EXPECT_NEAR(t.y(), 2, 0.05);
+  EXPECT_NEAR(t.z(), -1, 0.05);
+  EXPECT_LT(deg, 0.05);
+  ASSERT_EQ(r->conditioning.weak.size(), 1u);  // and still reported
 }
 
 TEST(IcpConditioning, BoxCornerIsFullyConstrained) {

@@ -4,6 +4,7 @@
 // of motion at the sample's scale, so rotation and translation eigenvalues compare. A direction
 // whose eigenvalue is a tiny fraction of the largest can move without changing the residual:
 // two flat plates meeting at a straight seam let the part slide along the seam.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -64,6 +65,25 @@ Conditioning conditioning_of(const Correspondences& c, double weak_ratio) {
                     (w.translation ? std::string() : " through " + vec_text(centre)) + buf;
     out.weak.push_back(std::move(w));
   }
+  return out;
+}
+
+Eigen::Isometry3d without_weak_directions(const Eigen::Isometry3d& step, const Conditioning& cond, double weak_ratio) {
+  const double top = cond.eigenvalues(5);
+  if (!(top > 0)) return step;
+  const Eigen::AngleAxisd aa(step.linear());
+  const geom::Vec3& c = cond.centre;
+  const double L = cond.length_scale_mm;
+  Eigen::Matrix<double, 6, 1> x;
+  x << aa.angle() * aa.axis() * L, step * c - c;  // [L·a; displacement of the centre]
+  Eigen::Matrix<double, 6, 1> kept = Eigen::Matrix<double, 6, 1>::Zero();
+  for (int k = 0; k < 6; ++k)
+    if (std::max(cond.eigenvalues(k), 0.0) / top >= weak_ratio)
+      kept += cond.eigenvectors.col(k) * cond.eigenvectors.col(k).dot(x);
+  const geom::Vec3 a = kept.head<3>() / L;
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  if (a.norm() > 0) out.linear() = Eigen::AngleAxisd(a.norm(), a.normalized()).toRotationMatrix();
+  out.translation() = c + kept.tail<3>() - out.linear() * c;  // x ↦ R(x − c) + c + t
   return out;
 }
 

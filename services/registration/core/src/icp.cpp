@@ -97,7 +97,11 @@ tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, 
     prev_rmse = rmse;
     tc = Clock::now();
     detail::robust_weights(c, options);
-    const auto step = detail::solve_step(c, options.method, options.threads);
+    auto step = detail::solve_step(c, options.method, options.threads);
+    if (step && options.freeze_weak_directions) {
+      const Conditioning cond = detail::conditioning_of(c, options.weak_direction_ratio);
+      if (!cond.weak.empty()) step = detail::without_weak_directions(*step, cond, options.weak_direction_ratio);
+    }
     res.timing.solve_ms += ms_since(tc);
     if (!step) {
       res.stop = StopReason::degenerate;

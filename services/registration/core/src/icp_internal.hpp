@@ -40,4 +40,8 @@ std::optional<Eigen::Isometry3d> solve_step(const Correspondences& c, IcpMethod 
 
 Conditioning conditioning_of(const Correspondences& c, double weak_ratio);
 
+// The step without its components along cond's weak directions (twist about cond.centre, the
+// rotation scaled by cond.length_scale_mm as in the conditioning matrix).
+Eigen::Isometry3d without_weak_directions(const Eigen::Isometry3d& step, const Conditioning& cond, double weak_ratio);
+
 }  // namespace seampath::registration::detail
