@@ -22,6 +22,9 @@ struct Segment {
   int first_col = 0, last_col = 0;
   float row_min = 1e30f, row_max = -1e30f;
   float last_row = 0, slope = 0;  // row of the last centre, smoothed row step per column
+  // Ends where the stripe goes on in another segment after a kink (a crease of the surface, such
+  // as a weld joint), rather than ending at a shadow or occlusion edge: not trimmed.
+  bool start_joined = false, end_joined = false;
 };
 
 int find_root(std::vector<int>& parent, int i) {
@@ -70,6 +73,7 @@ std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration&
     }
     for (int k = cc.col_begin[col]; k < cc.col_begin[col + 1]; ++k) {
       detail::Centre& ce = cc.centres[k];
+      int kink_from = -1;
       if (col > 0) {
         const int prev = mutual[std::size_t(k - cc.col_begin[col])];
         // Along a stripe on a smooth surface the row changes smoothly: once a segment has a
@@ -82,7 +86,11 @@ std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration&
           // The prediction tolerance grows with the centres' noise (weak stripes, a noisy image).
           const float sd = std::sqrt(ce.sd * ce.sd + cc.centres[prev].sd * cc.centres[prev].sd);
           const float slope_tol = std::max(pred_tol, pred_sigmas * sd);
-          if (std::abs(ce.row - predicted) <= (has_slope ? slope_tol : tol)) ce.seg = cc.centres[prev].seg;
+          if (std::abs(ce.row - predicted) <= (has_slope ? slope_tol : tol)) {
+            ce.seg = cc.centres[prev].seg;
+          } else if (std::abs(ce.row - cc.centres[prev].row) <= tol) {
+            kink_from = cc.centres[prev].seg;  // continuous in position, not in slope
+          }
         }
       }
       if (ce.seg < 0 && !dangling.empty()) {
@@ -102,6 +110,7 @@ std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration&
       if (ce.seg < 0) {
         ce.seg = static_cast<int>(segs.size());
         segs.push_back({0, c.n_min, c.n_max, 0, false, col, col});
+        if (kink_from >= 0) segs.back().start_joined = true, segs[std::size_t(kink_from)].end_joined = true;
       }
       Segment& s = segs[ce.seg];
       if (s.count > 0) {
@@ -215,7 +224,9 @@ tl::expected<DecodedScan, DecodeError> decode(const GreyImage& img, const Calibr
     for (int k = cc.col_begin[col]; k < cc.col_begin[col + 1]; ++k) {
       const Segment& s = segs[cc.centres[k].seg];
       // Segment ends are where a stripe runs into an edge and gets cut: biased centres.
-      if (!s.indexed || col < s.first_col + opt.trim_segment_ends || col > s.last_col - opt.trim_segment_ends) continue;
+      if (!s.indexed) continue;
+      if (!s.start_joined && col < s.first_col + opt.trim_segment_ends) continue;
+      if (!s.end_joined && col > s.last_col - opt.trim_segment_ends) continue;
       const auto p = triangulate(c, cc.centres[k].row - c.v0, col - c.h0, s.n);
       if (!p) continue;
       std::int32_t& cell = out.grid[std::size_t(s.n - c.n_min) * std::size_t(c.width) + std::size_t(col)];
