@@ -1,3 +1,4 @@
 add_subdirectory(core)
+add_subdirectory(api)
 add_executable(seampath-registration main.cpp)
-target_link_libraries(seampath-registration PRIVATE seampath_service seampath_warnings)
+target_link_libraries(seampath-registration PRIVATE seampath_registration_api seampath_service seampath_warnings)

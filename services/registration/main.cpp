@@ -1,6 +1,26 @@
-// seampath-registration: the registration service (DESIGN.md §5, default port 8083).
+// seampath-registration: ICP, global and local RMSE, control points and verdict (DESIGN.md §5,
+// port 8083).
+#include "seampath/registration_api/routes.hpp"
 #include "seampath/service/compute_service.hpp"
 
+namespace po = boost::program_options;
+
 int main(int argc, char** argv) {
-  return seampath::service::run_compute_service(argc, argv, "registration", 8083, {}, {});
+  seampath::service::ComputeOptions extra = [](po::options_description& desc) {
+    const seampath::registration_api::RegistrationLimits d;
+    desc.add_options()
+      ("surface-cache", po::value<std::size_t>()->default_value(d.surface_cache), "scan surfaces (k-d tree, local planes) kept by scan artifact id; 0 = none")
+      ("max-points", po::value<std::size_t>()->default_value(d.max_points), "most points in one cloud (CAD sample, scan) or vertices in a scanned mesh")
+      ("max-control-points", po::value<std::size_t>()->default_value(d.max_control_points), "most control points in one verify request");
+  };
+  return seampath::service::run_compute_service(
+      argc, argv, "registration", 8083, extra,
+      [](seampath::service::ServiceContext& ctx, seampath::artifacts::ArtifactClient& artifacts) {
+        seampath::registration_api::RegistrationLimits limits;
+        limits.surface_cache = ctx.options["surface-cache"].as<std::size_t>();
+        limits.max_points = ctx.options["max-points"].as<std::size_t>();
+        limits.max_control_points = ctx.options["max-control-points"].as<std::size_t>();
+        // The router's handlers keep the service state alive.
+        seampath::registration_api::add_registration_routes(ctx.router, artifacts, limits);
+      });
 }

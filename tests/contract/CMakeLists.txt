@@ -15,5 +15,8 @@ add_dependencies(contract_cad seampath-cad)
 seampath_test(contract_scan LABEL contract SOURCES scan_test.cpp scan_merge_test.cpp scan_detection_test.cpp
   DEPS seampath_contract_harness seampath_artifacts seampath_scan_core opencv_core opencv_imgcodecs)
 add_dependencies(contract_scan seampath-scan)
+seampath_test(contract_registration LABEL contract SOURCES registration_test.cpp registration_verify_test.cpp
+  DEPS seampath_contract_harness seampath_artifacts seampath_geometry seampath_cad_core)
+add_dependencies(contract_registration seampath-registration)
 seampath_test(contract_export LABEL contract SOURCES export_test.cpp DEPS seampath_contract_harness seampath_artifacts Eigen3::Eigen)
 add_dependencies(contract_export seampath-export)

@@ -1,0 +1,183 @@
+// Contract of POST /v1/verify (issue 5 points 2–5): a sound part proceeds with its control points
+// where T puts them, a shelf 1.5 mm off moves its control point 1.5 mm and flags the part naming
+// it, no overlap is a flagged result, and bad control points are problems that name them.
+#include <numbers>
+
+#include "registration_fixture.hpp"
+#include "seampath/cad/tool_frames.hpp"
+
+namespace seampath::contract {
+namespace {
+
+// Two picks from above: one on the base, one on the shelf (weld points p2, approach points p1).
+std::vector<cad::ControlPointFrames> frames() {
+  const std::vector<cad::ControlPointInput> picks = {{{60, 50, 100}, {60, 50, 0}}, {{160, 80, 140}, {160, 80, 40}}};
+  return *cad::build_path(picks, {});
+}
+
+// A control point as the cad service's /path route writes it (cad-path-response.schema.json).
+nlohmann::json path_element(std::size_t index, const cad::ControlPointInput& pick, const cad::ControlPointFrames& f) {
+  auto tool_pose = [&](const geom::Vec3& position) {
+    nlohmann::json matrix = nlohmann::json::array();
+    for (int r = 0; r < 3; ++r) matrix.push_back({f.frame.rotation(r, 0), f.frame.rotation(r, 1), f.frame.rotation(r, 2)});
+    const double deg = 180 / std::numbers::pi;
+    return nlohmann::json{{"position", geom::encode_point(position)}, {"quaternion", geom::encode_quaternion(f.frame.quaternion)},
+                          {"matrix", matrix},
+                          {"angles_deg", {{"theta", f.frame.angles.theta * deg}, {"phi", f.frame.angles.phi * deg}, {"beta", f.frame.angles.beta * deg}}}};
+  };
+  return {{"index", index}, {"p1", geom::encode_point(pick.p1)}, {"p2", geom::encode_point(pick.p2)},
+          {"u", geom::encode_point(f.u)}, {"q", geom::encode_point(f.q)}, {"approach", tool_pose(f.approach)},
+          {"weld", tool_pose(f.weld)}, {"retreat", tool_pose(f.retreat)}};
+}
+
+// The first control point in cad's form, the second in the minimal form.
+nlohmann::json control_points() {
+  const auto f = frames();
+  nlohmann::json path = {{"approach_mode", "bbox"}, {"control_points", {path_element(0, {{60, 50, 100}, {60, 50, 0}}, f[0])}}};
+  EXPECT_TRUE(matches_schema(path.dump(), "cad-path-response.schema.json"));
+  return {path["control_points"][0],
+          {{"p2", geom::encode_point(f[1].weld)}, {"u", geom::encode_point(f[1].u)}, {"approach", geom::encode_point(f[1].approach)},
+           {"retreat", geom::encode_point(f[1].retreat)}, {"orientation", geom::encode_quaternion(f[1].frame.quaternion)}}};
+}
+
+void expect_point(const nlohmann::json& j, const geom::Vec3& p, double tol) {
+  ASSERT_TRUE(j.is_array() && j.size() == 3) << j;
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(j[k].get<double>(), p[k], tol) << j;
+}
+
+class Verify : public RegistrationContract {
+ protected:
+  void SetUp() override {
+    RegistrationContract::SetUp();
+    cad_ = store(geom::encode_ply(sample(plates(), 2.0, 1.0)));
+  }
+  nlohmann::json request(const std::vector<Plate>& scanned, const Eigen::Isometry3d& T) {
+    return {{"cad_sample", cad_},
+            {"scan", {{"cloud", store(geom::encode_ply(geom::transformed(sample(scanned, 1.5, 0.4), T)))}}},
+            {"control_points", control_points()}};
+  }
+  nlohmann::json verify(const nlohmann::json& body) {
+    auto r = post("/v1/verify", body.dump());
+    EXPECT_EQ(r.status, 200u) << r.body;
+    EXPECT_TRUE(matches_schema(r.body, "registration-verify-response.schema.json"));
+    return nlohmann::json::parse(r.body);
+  }
+  std::string cad_;
+};
+
+TEST_F(Verify, ASoundPartProceedsWithItsControlPointsWhereTPutsThem) {
+  nlohmann::json body = request(plates(), known_T());
+  body["want_residuals"] = true;
+  const auto out = verify(body);
+  EXPECT_EQ(out["verdict"], "proceed") << out["reasons"];
+  EXPECT_TRUE(out["reasons"].empty());
+  const auto [deg, mm] = pose_error(*geom::decode_transform(out["transform"]), known_T());
+  EXPECT_LT(deg, 0.05);
+  EXPECT_LT(mm, 0.05);
+  // Exact data, yet not 0: the sample points within ~1 mm of a concave edge between plates (3 %
+  // here) read up to 0.46 mm, because a scan point's local plane passes through the centroid of
+  // its neighbours, which the other plate pulls off the surface. Bounded here, reported upstream.
+  EXPECT_LT(out["global_rmse_mm"].get<double>(), 0.1);
+  EXPECT_LT(out["residuals"]["median_mm"].get<double>(), 0.005);
+  EXPECT_LT(out["residuals"]["p95_mm"].get<double>(), 0.05);
+  EXPECT_LT(out["local_rmse_mm"].get<double>(), 0.05);
+  EXPECT_EQ(out["residuals"]["excluded"], 0);
+  EXPECT_EQ(out["residuals"]["coverage"], 1.0);
+  EXPECT_EQ(out["residuals"]["gate_mm"], 10.0);  // defaults to the ICP gate
+
+  const auto f = frames();
+  ASSERT_EQ(out["control_points"].size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto& cp = out["control_points"][k];
+    SCOPED_TRACE(cp.dump());
+    EXPECT_FALSE(cp["missed"]);
+    EXPECT_LT(cp["deviation_mm"].get<double>(), 0.05);
+    expect_point(cp["cad"], f[k].weld, 1e-9);
+    expect_point(cp["registered"], known_T() * f[k].weld, 0.05);
+    expect_point(cp["translated"], known_T() * f[k].weld, 0.05);
+    expect_point(cp["approach"], known_T() * f[k].approach, 0.05);
+    expect_point(cp["u"], known_T().linear() * f[k].u.normalized(), 1e-3);
+    const Eigen::Quaterniond expected(known_T().linear() * f[k].frame.rotation);
+    EXPECT_NEAR(std::abs(geom::decode_quaternion(cp["orientation"])->dot(expected)), 1.0, 1e-6);
+  }
+
+  // The residual artifact: the registered sample with a float residual_mm after x y z nx ny nz.
+  const std::string ply = read_back(out["residuals_artifact"]);
+  EXPECT_NE(ply.find("property float nz\nproperty float residual_mm\nend_header\n"), std::string::npos);
+  const auto rows = ply_rows(ply, 7);
+  ASSERT_EQ(rows.size(), sample(plates(), 2.0, 1.0).points.size());
+  std::size_t above = 0;
+  for (const auto& row : rows) above += row[6] >= 0.05f;
+  EXPECT_LT(above, rows.size() / 20);  // the edge points above, nothing else
+}
+
+TEST_F(Verify, AShelfOffByOneAndAHalfMillimetresMovesItsControlPointAndFlagsThePart) {
+  // The shelf scanned 1.5 mm above its CAD position. Starting at T with a Tukey kernel of 0.5 mm,
+  // ICP holds to the three sound plates (the shelf's pairs get weight 0), so the offset shows at
+  // the shelf's control point instead of being spread over the pose.
+  nlohmann::json body = request(plates(41.5), known_T());
+  body["initial_transform"] = geom::encode_transform(known_T());
+  body["options"] = {{"kernel", "tukey"}, {"kernel_scale_mm", 0.5}};
+  body["thresholds"] = {{"local_rmse_mm", 0.5}, {"max_correction_mm", 1.0}};
+  const auto out = verify(body);
+  EXPECT_EQ(out["verdict"], "flagged");
+  const auto& cps = out["control_points"];
+  EXPECT_LT(cps[0]["deviation_mm"].get<double>(), 0.05);
+  EXPECT_NEAR(cps[1]["deviation_mm"].get<double>(), 1.5, 0.05);
+  EXPECT_NEAR(cps[1]["offset_mm"].get<double>(), -1.5, 0.05);  // up, against u (which points down)
+  EXPECT_NEAR(out["local_rmse_mm"].get<double>(), 1.5 / std::sqrt(2.0), 0.05);
+
+  bool local = false, cap = false;
+  for (const auto& reason : out["reasons"]) {
+    if (reason["kind"] == "local_rmse") {
+      local = true;
+      EXPECT_EQ(reason["threshold"], "local_rmse_mm");
+      EXPECT_EQ(reason["limit"], 0.5);
+      EXPECT_EQ(reason["control_points"], nlohmann::json::array({1}));  // the ones above the threshold
+    }
+    if (reason["kind"] == "correction_cap") {
+      cap = true;
+      EXPECT_EQ(reason["control_point"], 1);
+      EXPECT_NEAR(reason["value"].get<double>(), 1.5, 0.05);
+    }
+  }
+  EXPECT_TRUE(local) << out["reasons"];
+  EXPECT_TRUE(cap) << out["reasons"];
+}
+
+TEST_F(Verify, NoOverlapIsAFlaggedResultWithoutAGlobalRmse) {
+  Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
+  far.translation() = Eigen::Vector3d(1000, 0, 0);
+  const auto out = verify(request(plates(), far));
+  EXPECT_EQ(out["verdict"], "flagged");
+  EXPECT_TRUE(out["global_rmse_mm"].is_null());
+  EXPECT_EQ(out["icp"]["stop_reason"], "no_overlap");
+  EXPECT_EQ(out["reasons"][0]["kind"], "not_registered");
+}
+
+TEST_F(Verify, BadControlPointsAre422sNamingThem) {
+  nlohmann::json body = request(plates(), known_T());
+  body["control_points"][1]["orientation"] = {1, 1, 0, 0};
+  auto r = post("/v1/verify", body.dump());
+  ASSERT_TRUE(is_problem(r, 422));
+  EXPECT_EQ(nlohmann::json::parse(r.body)["errors"][0]["pointer"], "/control_points/1/orientation");
+
+  body = request(plates(), known_T());
+  body["control_points"][1]["u"] = {0, 0, 0};
+  r = post("/v1/verify", body.dump());
+  ASSERT_TRUE(is_problem(r, 422));
+  EXPECT_EQ(nlohmann::json::parse(r.body)["errors"][0]["pointer"], "/control_points/1/u");
+
+  body = request(plates(), known_T());
+  body["control_points"][0].erase("weld");  // neither form
+  EXPECT_TRUE(is_problem(post("/v1/verify", body.dump()), 422));
+
+  start({"--max-control-points", "1"});
+  cad_ = store(geom::encode_ply(sample(plates(), 2.0, 1.0)));
+  r = post("/v1/verify", request(plates(), known_T()).dump());
+  ASSERT_TRUE(is_problem(r, 422));
+  EXPECT_EQ(nlohmann::json::parse(r.body)["errors"][0]["pointer"], "/control_points");
+}
+
+}  // namespace
+}  // namespace seampath::contract
