@@ -1,4 +1,5 @@
 add_subdirectory(core)
+add_subdirectory(steps)
 add_subdirectory(api)
 add_executable(seampath-orchestrator main.cpp)
-target_link_libraries(seampath-orchestrator PRIVATE seampath_orchestrator_api seampath_service seampath_warnings)
+target_link_libraries(seampath-orchestrator PRIVATE seampath_orchestrator_api seampath_orchestrator_steps seampath_service seampath_warnings)

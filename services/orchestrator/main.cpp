@@ -1,18 +1,32 @@
 // seampath-orchestrator: artifact store and job sequencing (DESIGN.md §5, default port 8080).
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
 #include "seampath/orchestrator/artifact_store.hpp"
+#include "seampath/orchestrator/job_engine.hpp"
+#include "seampath/orchestrator/job_runner.hpp"
+#include "seampath/orchestrator/job_store.hpp"
 #include "seampath/orchestrator_api/artifact_routes.hpp"
+#include "seampath/orchestrator_api/job_routes.hpp"
+#include "seampath/orchestrator_steps/http_step_executor.hpp"
 #include "seampath/service/service.hpp"
 
 namespace po = boost::program_options;
+namespace orch = seampath::orchestrator;
 
 int main(int argc, char** argv) {
-  std::optional<seampath::orchestrator::ArtifactStore> store;  // outlives the server
+  // Declared in dependency order: they outlive the server, and the runner (which joins its
+  // workers) goes first.
+  std::optional<orch::ArtifactStore> store;
+  std::unique_ptr<orch::JobStore> jobs;
+  std::unique_ptr<orch::StepExecutor> executor;
+  std::optional<orch::JobEngine> engine;
+  std::optional<orch::JobRunner> runner;
   seampath::service::ServiceSpec spec;
   spec.name = "orchestrator";
   spec.default_port = 8080;
+  spec.default_workers = 16;  // handlers mostly wait (SQLite, files, event long-polls), not compute
   spec.add_options = [](po::options_description& desc) {
     desc.add_options()
       ("data-dir", po::value<std::string>()->default_value("./seampath-data"), "artifact blobs and the SQLite database")
@@ -20,14 +34,42 @@ int main(int argc, char** argv) {
       ("cad-url", po::value<std::string>()->default_value("http://127.0.0.1:8081"), "cad service")
       ("scan-url", po::value<std::string>()->default_value("http://127.0.0.1:8082"), "scan service")
       ("registration-url", po::value<std::string>()->default_value("http://127.0.0.1:8083"), "registration service")
-      ("export-url", po::value<std::string>()->default_value("http://127.0.0.1:8084"), "export service");
+      ("export-url", po::value<std::string>()->default_value("http://127.0.0.1:8084"), "export service")
+      ("job-workers", po::value<unsigned>()->default_value(2), "jobs run at once")
+      ("job-queue", po::value<std::size_t>()->default_value(64), "jobs waiting for a worker before 429")
+      ("step-timeout-ms", po::value<unsigned>()->default_value(120'000), "read timeout of one service call")
+      ("step-attempts", po::value<int>()->default_value(4), "attempts per step on connection errors, timeouts and 5xx")
+      ("retry-backoff-ms", po::value<unsigned>()->default_value(250), "first retry delay, doubled per attempt (max 5 s)")
+      ("events-wait-ms", po::value<unsigned>()->default_value(15'000), "longest wait of GET /v1/jobs/{id}/events");
   };
-  spec.setup = [&store](seampath::service::ServiceContext& ctx) {
-    auto opened = seampath::orchestrator::ArtifactStore::open(ctx.options["data-dir"].as<std::string>(),
-                                                               ctx.options["max-artifact-bytes"].as<std::uint64_t>());
+  spec.setup = [&](seampath::service::ServiceContext& ctx) {
+    const auto& o = ctx.options;
+    const std::string data_dir = o["data-dir"].as<std::string>();
+    auto opened = orch::ArtifactStore::open(data_dir, o["max-artifact-bytes"].as<std::uint64_t>());
     if (!opened) throw std::runtime_error("artifact store: " + opened.error().message);
     store.emplace(std::move(*opened));
+    auto job_store = orch::JobStore::open(std::filesystem::path(data_dir) / "seampath.db");
+    if (!job_store) throw std::runtime_error(job_store.error());
+    jobs = std::move(*job_store);
+
+    seampath::orchestrator_steps::ServiceUrls urls{o["cad-url"].as<std::string>(), o["scan-url"].as<std::string>(),
+                                                   o["registration-url"].as<std::string>(),
+                                                   o["export-url"].as<std::string>()};
+    urls.step_timeout = std::chrono::milliseconds(o["step-timeout-ms"].as<unsigned>());
+    auto made = seampath::orchestrator_steps::make_http_step_executor(urls);
+    if (!made) throw std::invalid_argument(made.error());
+    executor = std::move(*made);
+    orch::RetryPolicy retry;
+    retry.max_attempts = std::max(1, o["step-attempts"].as<int>());
+    retry.initial_backoff = std::chrono::milliseconds(o["retry-backoff-ms"].as<unsigned>());
+    engine.emplace(*jobs, *executor, retry);
+    runner.emplace(*jobs, *engine, orch::RunnerConfig{o["job-workers"].as<unsigned>(), o["job-queue"].as<std::size_t>()});
+
     seampath::orchestrator_api::add_artifact_routes(ctx.router, *store);
+    seampath::orchestrator_api::JobRoutesConfig routes;
+    routes.events_wait = std::chrono::milliseconds(o["events-wait-ms"].as<unsigned>());
+    seampath::orchestrator_api::add_job_routes(ctx.router, *store, *jobs, *runner, routes);
+    if (auto resumed = runner->start(); !resumed) throw std::runtime_error(resumed.error());
   };
   return seampath::service::run_service(argc, argv, spec);
 }

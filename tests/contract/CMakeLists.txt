@@ -20,3 +20,7 @@ seampath_test(contract_registration LABEL contract SOURCES registration_test.cpp
 add_dependencies(contract_registration seampath-registration)
 seampath_test(contract_export LABEL contract SOURCES export_test.cpp DEPS seampath_contract_harness seampath_artifacts Eigen3::Eigen)
 add_dependencies(contract_export seampath-export)
+seampath_test(contract_orchestrator_jobs LABEL contract
+  SOURCES orchestrator_jobs_test.cpp orchestrator_jobs_faults_test.cpp
+  DEPS seampath_contract_harness seampath_service)
+add_dependencies(contract_orchestrator_jobs seampath-orchestrator)

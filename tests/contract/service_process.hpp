@@ -19,6 +19,7 @@ class ServiceProcess {
   ServiceProcess& operator=(const ServiceProcess&) = delete;
 
   std::uint16_t port() const { return port_; }
+  pid_t pid() const { return pid_; }  // for tests that kill the process the hard way
   std::string url() const { return "http://127.0.0.1:" + std::to_string(port_); }
   // SIGTERM, then waits; returns the exit status (-1 if it had to be killed after `grace`).
   int stop(std::chrono::milliseconds grace = std::chrono::milliseconds(10'000));

@@ -1,5 +1,6 @@
 #include "seampath/http/server.hpp"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <limits>
@@ -104,12 +105,21 @@ awaitable<void> Server::Impl::accept_loop() {
 
 Response Server::Impl::authorize(const Route& route, const Request& req) const {
   // Decided on the matched pattern, not the raw path: "//v1/x" matches "/v1/x" too.
-  if (config.tokens.empty() || route.options.open || !route.pattern.starts_with("/v1/")) return {};
+  if ((config.tokens.empty() && config.token_roles.empty()) || route.options.open ||
+      !route.pattern.starts_with("/v1/")) {
+    return {};
+  }
   auto auth = req.headers.get("authorization");
   if (auth && auth->starts_with("Bearer ")) {
     std::string_view token = auth->substr(7);
     for (const auto& t : config.tokens) {
       if (t == token) return {};
+    }
+    if (auto it = config.token_roles.find(token); it != config.token_roles.end()) {
+      const auto& roles = route.options.roles;
+      if (roles.empty() || std::find(roles.begin(), roles.end(), it->second) != roles.end()) return {};
+      return problem_response(403, fmt::format("The role '{}' may not {} {}.", it->second,
+                                               to_string(req.method), route.pattern));
     }
   }
   Response r = problem_response(401, "A valid bearer token is required for " + req.path + ".");

@@ -10,6 +10,7 @@
 #include "seampath/http/server.hpp"
 #include "seampath/json/schema.hpp"
 #include "seampath/service/json_request.hpp"
+#include "seampath/service/token_file.hpp"
 
 namespace po = boost::program_options;
 
@@ -82,7 +83,7 @@ int run_service(int argc, char** argv, const ServiceSpec& spec) {
     ("bind", po::value<std::string>()->default_value(defaults.bind), "address to listen on")
     ("port", po::value<std::uint16_t>()->default_value(spec.default_port), "port; 0 = ephemeral")
     ("io-threads", po::value<unsigned>()->default_value(1), "I/O threads; 0 = one per core")
-    ("workers", po::value<unsigned>()->default_value(0), "handler worker threads; 0 = one per core")
+    ("workers", po::value<unsigned>()->default_value(spec.default_workers), "handler worker threads; 0 = one per core")
     ("max-queue", po::value<std::size_t>()->default_value(defaults.max_queue), "handlers waiting beyond the workers before 503")
     ("max-body-bytes", po::value<std::size_t>()->default_value(defaults.max_body_bytes), "default request body limit")
     ("max-header-bytes", po::value<std::size_t>()->default_value(defaults.max_header_bytes), "request header limit")
@@ -91,7 +92,8 @@ int run_service(int argc, char** argv, const ServiceSpec& spec) {
     ("drain-timeout-ms", po::value<unsigned>()->default_value(30'000), "time for in-flight requests at shutdown")
     ("access-log", po::value<bool>()->default_value(true), "one JSON line per request on stderr")
     ("log-level", po::value<std::string>()->default_value("info"), "trace, debug, info, warn, error")
-    ("tokens", po::value<std::string>()->default_value(""), "comma-separated bearer tokens; empty = open API");
+    ("tokens", po::value<std::string>()->default_value(""), "comma-separated bearer tokens; empty = open API")
+    ("tokens-file", po::value<std::string>()->default_value(""), "bearer tokens with roles (operator, viewer): JSON {token: role} or lines 'token role'");
   // clang-format on
   if (spec.add_options) spec.add_options(desc);
 
@@ -130,6 +132,14 @@ int run_service(int argc, char** argv, const ServiceSpec& spec) {
   config.drain_timeout = std::chrono::milliseconds(vm["drain-timeout-ms"].as<unsigned>());
   config.access_log = vm["access-log"].as<bool>();
   config.tokens = split_tokens(vm["tokens"].as<std::string>());
+  if (const auto& file = vm["tokens-file"].as<std::string>(); !file.empty()) {
+    auto roles = load_token_roles(file);
+    if (!roles) {
+      spdlog::critical("--tokens-file: {}", roles.error());
+      return 2;
+    }
+    config.token_roles = std::move(*roles);
+  }
 
   try {
     http::Router router;
@@ -143,7 +153,7 @@ int run_service(int argc, char** argv, const ServiceSpec& spec) {
     std::printf("listening on %s:%u\n", config.bind.c_str(), static_cast<unsigned>(port));
     std::fflush(stdout);
     spdlog::info("seampath-{} {} listening on {}:{}{}", spec.name, version(), config.bind, port,
-                 config.tokens.empty() ? " (no tokens: API open)" : "");
+                 config.tokens.empty() && config.token_roles.empty() ? " (no tokens: API open)" : "");
     server.run();
     spdlog::info("stopped");
   } catch (const std::exception& e) {

@@ -1,6 +1,8 @@
 seampath_test(test_orchestrator_core LABEL unit
   SOURCES
     test_artifact_store.cpp
+    test_job_engine.cpp
+    test_job_store.cpp
     test_sqlite.cpp
   DEPS seampath_orchestrator_core Threads::Threads)
 # temp_dir.hpp is shared with the artifacts tests rather than copied.

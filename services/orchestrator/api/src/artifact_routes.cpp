@@ -132,6 +132,7 @@ http::Response stat_artifacts(const ArtifactStore& store, http::Request& req) {
 void add_artifact_routes(http::Router& router, ArtifactStore& store) {
   http::RouteOptions upload;
   upload.max_body_bytes = store.max_artifact_bytes();
+  upload.roles = {"operator"};  // a viewer reads; only an operator adds
   upload.sink = [&store](const http::Request& req) -> std::shared_ptr<http::BodySink> {
     std::string type(req.headers.get("content-type").value_or(ArtifactStore::default_media_type));
     if (!valid_media_type(type)) return nullptr;  // the handler answers 415

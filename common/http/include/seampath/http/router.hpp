@@ -20,6 +20,7 @@ struct RouteOptions {
   bool offload = true;             // run on the worker pool (false: cheap, run on the I/O thread)
   bool open = false;               // reachable without a token even when tokens are configured
   SinkFactory sink;                // set: the body is streamed into the sink, not buffered
+  std::vector<std::string> roles;  // with role tokens configured: the roles admitted (empty: any token)
 };
 
 struct Route {

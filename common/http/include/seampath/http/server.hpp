@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,9 @@ struct ServerConfig {
   std::chrono::milliseconds drain_timeout{30'000};  // in-flight requests at shutdown
   bool access_log = true;
   std::vector<std::string> tokens;  // non-empty: every non-open /v1 route needs a bearer token
+  // Tokens with a role (--tokens-file): a route's RouteOptions::roles admits only those roles
+  // (403 for another valid token); tokens of `tokens` hold every role. Non-empty: tokens required.
+  std::map<std::string, std::string, std::less<>> token_roles;
 };
 
 class Server {

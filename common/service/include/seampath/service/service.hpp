@@ -20,6 +20,7 @@ struct ServiceContext {
 struct ServiceSpec {
   std::string name;  // "cad" → binary seampath-cad, OpenAPI proto-json/openapi/cad.openapi.json
   std::uint16_t default_port = 0;
+  unsigned default_workers = 0;  // --workers default; 0 = one per core
   // Service-specific flags; each is also read from SEAMPATH_<FLAG> in the environment.
   std::function<void(boost::program_options::options_description&)> add_options;
   // Registers the domain routes; may throw to abort start-up with a message.

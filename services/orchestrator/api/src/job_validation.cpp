@@ -1,0 +1,46 @@
+#include "job_validation.hpp"
+
+namespace seampath::orchestrator_api {
+namespace {
+
+void check_artifact(const nlohmann::json& value, const std::string& pointer, const orchestrator::ArtifactStore& store,
+                    std::vector<http::FieldProblem>& out) {
+  auto id = artifacts::ArtifactId::parse(value.get<std::string>());  // the schema checked the form
+  if (!id) {
+    out.push_back({pointer, id.error().message});
+    return;
+  }
+  auto info = store.info(*id);
+  if (info) return;
+  out.push_back({pointer, info.error().code == artifacts::ErrorCode::not_found
+                              ? "no artifact " + id->str() + " in the store; upload it first (POST /v1/artifacts)"
+                              : "the artifact store could not be read: " + info.error().message});
+}
+
+}  // namespace
+
+std::vector<http::FieldProblem> check_job_request(const nlohmann::json& request,
+                                                  const orchestrator::ArtifactStore& store) {
+  std::vector<http::FieldProblem> out;
+  if (request.contains("cad")) check_artifact(request["cad"]["artifact"], "/cad/artifact", store, out);
+  bool any_image = false;
+  const auto& scans = request["scans"];
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    const std::string base = "/scans/" + std::to_string(i);
+    if (scans[i].contains("image")) {
+      any_image = true;
+      check_artifact(scans[i]["image"], base + "/image", store, out);
+    } else {
+      check_artifact(scans[i]["cloud"], base + "/cloud", store, out);
+    }
+  }
+  if (!request.contains("cad") && !any_image) {
+    out.push_back({"/scans", "online mode (no cad) picks on a scanned mesh, which only an image scan gives"});
+  }
+  if (request.contains("cad") && !any_image && !request.contains("view")) {
+    out.push_back({"/view", "every scan is a cloud, so the view of the visible CAD surface must be given"});
+  }
+  return out;
+}
+
+}  // namespace seampath::orchestrator_api

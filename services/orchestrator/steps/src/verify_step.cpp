@@ -1,0 +1,72 @@
+// registration service adapter: POST /v1/verify (issue 5 point 5). Written against the issue
+// text before the service's schema existed; kept to this file so that it is easy to align.
+// Request: the visible CAD sample, the scan (cloud, plus the scanned mesh where one exists),
+// the control points of the path step, the job's thresholds and any `registration` options.
+// The response is normalised to the form job_result.hpp documents.
+#include "steps.hpp"
+
+#include "seampath/orchestrator/job_plan.hpp"
+
+namespace seampath::orchestrator_steps {
+namespace {
+
+nlohmann::json verify_body(const StepContext& ctx) {
+  const auto& scan = ctx.outputs.at(orchestrator::final_scan_step(ctx.request));
+  nlohmann::json scan_ref = {{"cloud", scan["cloud"]}};
+  if (scan.contains("mesh")) scan_ref["mesh"] = scan["mesh"];
+  nlohmann::json cps = nlohmann::json::array();
+  for (const auto& cp : ctx.outputs.at("path")["control_points"]) {
+    cps.push_back({{"p1", cp["p1"]}, {"p2", cp["p2"]}, {"u", cp["u"]}});
+  }
+  nlohmann::json body = ctx.request.value("registration", nlohmann::json::object());
+  body["cad_sample"] = ctx.outputs.at("visible")["cloud"];
+  body["scan"] = std::move(scan_ref);
+  body["control_points"] = std::move(cps);
+  nlohmann::json thresholds = {{"global_rmse_mm", 0.5}, {"local_rmse_mm", 0.5}};
+  if (ctx.request.contains("thresholds")) thresholds.update(ctx.request["thresholds"]);
+  body["thresholds"] = std::move(thresholds);
+  return body;
+}
+
+// Accepts the member names of the issue text and a few nested variants.
+nlohmann::json normalise(const nlohmann::json& r) {
+  nlohmann::json out;
+  nlohmann::json verdict = first_of(r, {"/verdict/decision", "/verdict/verdict", "/verdict"});
+  out["verdict"] = verdict.is_string() ? verdict : nlohmann::json("flagged");
+  out["global_rmse_mm"] = first_of(r, {"/global_rmse_mm", "/global/rmse_mm", "/residuals/rmse_mm", "/verdict/global_rmse_mm"});
+  out["local_rmse_mm"] = first_of(r, {"/local_rmse_mm", "/local/rmse_mm", "/verdict/local_rmse_mm"});
+  out["transform"] = first_of(r, {"/transform", "/icp/transform"});
+  nlohmann::json reasons = first_of(r, {"/reasons", "/verdict/reasons"});
+  out["reasons"] = reasons.is_array() ? reasons : nlohmann::json::array();
+  nlohmann::json cps = nlohmann::json::array();
+  for (const auto& cp : r.value("control_points", nlohmann::json::array())) {
+    nlohmann::json c = {{"registered", first_of(cp, {"/registered", "/registered_p2"})},
+                        {"translated", first_of(cp, {"/translated", "/translated_p2"})}};
+    if (auto d = first_of(cp, {"/deviation_mm"}); d.is_number()) c["deviation_mm"] = d;
+    if (c["registered"].is_null()) c.erase("registered");
+    cps.push_back(std::move(c));
+  }
+  out["control_points"] = std::move(cps);
+  out["service_response"] = r;  // kept whole, for the step's record and later alignment
+  return out;
+}
+
+}  // namespace
+
+StepOutcome verify(const Service& registration, const StepContext& ctx) {
+  for (const char* needed : {"path", "visible"}) {
+    if (!ctx.outputs.contains(needed)) return tl::make_unexpected(input_failure("registration", std::string("no ") + needed + " output"));
+  }
+  if (!ctx.outputs.contains(orchestrator::final_scan_step(ctx.request))) {
+    return tl::make_unexpected(input_failure("registration", "no scan output"));
+  }
+  auto res = call_json(registration, "/v1/verify", verify_body(ctx));
+  if (!res) return res;
+  nlohmann::json out = normalise(*res);
+  if (!out["transform"].is_array()) {
+    return tl::make_unexpected(input_failure("registration", "the registration service's response has no transform"));
+  }
+  return out;
+}
+
+}  // namespace seampath::orchestrator_steps
