@@ -41,11 +41,16 @@ DemoCell tjoint_demo_cell(bool deformed) {
 
   // The part on the table 600 mm in front of the robot, turned 30° about the vertical.
   cell.T_base_nominal = Eigen::Translation3d(600, -100, 0) * Eigen::AngleAxisd(deg(30), geom::Vec3::UnitZ());
-  // The real part: 1° about a tilted axis through the middle of its seam, and 2.5 mm off.
+  // The real part: turned 1° about the seam's own direction (through the seam's middle) and
+  // 2.5 mm off across the seam. Nothing along it: two plates meeting at a straight seam do not
+  // show where along the seam the part lies, so registration reports that direction as
+  // unconstrained and keeps the nominal there (and a rotation about any axis not parallel to the
+  // seam would move the part along the seam somewhere, by about angle × lever arm).
   const geom::Vec3 mid = cell.T_base_nominal * tjoint_seam_point(nominal, 100);
-  Eigen::Isometry3d delta = Eigen::Translation3d(mid) * Eigen::AngleAxisd(deg(1), geom::Vec3(1, -2, 0.5).normalized()) *
-                            Eigen::Translation3d(-mid);
-  delta.pretranslate(geom::Vec3(1.5, -2.0, 0.0));
+  const geom::Vec3 along = cell.T_base_nominal.linear() * geom::Vec3::UnitX();
+  Eigen::Isometry3d delta = Eigen::Translation3d(mid) * Eigen::AngleAxisd(deg(1), along) * Eigen::Translation3d(-mid);
+  const geom::Vec3 shift(1.5, -2.0, 0.0);
+  delta.pretranslate(shift - shift.dot(along) * along);
   cell.T_base_true = delta * cell.T_base_nominal;
 
   // One capture from where the nominal part sits at scanner_from_part in S.

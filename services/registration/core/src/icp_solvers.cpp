@@ -3,7 +3,7 @@
 // order (deterministic for a given thread count).
 #include <cmath>
 
-#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
 #include "icp_internal.hpp"
@@ -58,12 +58,40 @@ Eigen::Matrix3d rotation_of(const Vec3& a) {
   return angle > 0 ? Eigen::AngleAxisd(angle, a / angle).toRotationMatrix() : Eigen::Matrix3d::Identity();
 }
 
-std::optional<Vec6> solve6(const Normal6& s) {
-  const Eigen::LDLT<Mat6> ldlt(s.A);
-  if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-14)) return std::nullopt;
-  const Vec6 x = ldlt.solve(-s.b);
+// A x = −b for x = [rotation; translation], solved in the eigenbasis of A scaled so that both
+// halves are in millimetres (rotation × length_mm). Directions whose eigenvalue is below
+// kNullRatio × the largest get no update: the scan does not constrain them (two plates meeting
+// at a straight seam leave the slide along the seam free), and a plain solve would let noise
+// and the sample's edges drive the pose along them by millimetres. They keep the initial
+// guess (the nominal placement), and the conditioning report names them.
+constexpr double kNullRatio = 1e-3;
+
+std::optional<Vec6> solve6(const Normal6& s, double length_mm) {
+  Vec6 scale;
+  scale << Vec3::Constant(1 / length_mm), Vec3::Ones();
+  const Mat6 A = scale.asDiagonal() * s.A * scale.asDiagonal();
+  const Vec6 b = scale.asDiagonal() * s.b;
+  const Eigen::SelfAdjointEigenSolver<Mat6> eig(A);
+  if (eig.info() != Eigen::Success) return std::nullopt;
+  const Vec6& lambda = eig.eigenvalues();  // ascending
+  if (!(lambda(5) > 0)) return std::nullopt;
+  Vec6 y = Vec6::Zero();
+  for (int k = 0; k < 6; ++k) {
+    if (lambda(k) > kNullRatio * lambda(5)) y(k) = -eig.eigenvectors().col(k).dot(b) / lambda(k);
+  }
+  const Vec6 x = scale.asDiagonal() * (eig.eigenvectors() * y);
   if (!x.allFinite()) return std::nullopt;
   return x;
+}
+
+// RMS distance of the pairs' sample points from the centre: the length that makes rotation and
+// translation comparable.
+double length_scale(const Correspondences& c, const Vec3& centre) {
+  double sum = 0, w = 0;
+  for (std::size_t i = 0; i < c.p.size(); ++i) {
+    if (c.w[i] > 0) sum += c.w[i] * (c.p[i] - centre).squaredNorm(), w += c.w[i];
+  }
+  return w > 0 && sum > 0 ? std::sqrt(sum / w) : 1.0;
 }
 
 // Paper eq. 10: argmin Σ w|R·p + t − q|², closed form (weighted Kabsch / Umeyama without scale).
@@ -92,7 +120,7 @@ std::optional<Eigen::Isometry3d> point_to_plane(const Correspondences& c, const 
   });
   Normal6 full = s;
   full.A = s.A.selfadjointView<Eigen::Upper>();
-  const auto x = solve6(full);
+  const auto x = solve6(full, length_scale(c, centre));
   if (!x) return std::nullopt;
   Eigen::Isometry3d dT = Eigen::Isometry3d::Identity();
   dT.linear() = rotation_of(x->head<3>());
@@ -114,7 +142,7 @@ std::optional<Eigen::Isometry3d> symmetric(const Correspondences& c, const Vec3&
   });
   Normal6 full = s;
   full.A = s.A.selfadjointView<Eigen::Upper>();
-  const auto x = solve6(full);
+  const auto x = solve6(full, length_scale(c, centre));
   if (!x) return std::nullopt;
   const Vec3 at = x->head<3>();
   const double theta = std::atan(at.norm());
