@@ -54,8 +54,11 @@ TEST(WeldTeeData, CadOntoTableScanFromNominal) {
   IcpOptions o;
   o.max_correspondence_mm = 10;
   o.min_kernel_scale_mm = 1.5;  // the scanner's noise
-  for (const IcpMethod m : {IcpMethod::point_to_plane, IcpMethod::symmetric, IcpMethod::point_to_point}) {
+  // The last run: point-to-plane with degeneracy-aware updates (x stays at the nominal).
+  for (int run = 0; run < 4; ++run) {
+    const IcpMethod m = run == 1 ? IcpMethod::symmetric : run == 2 ? IcpMethod::point_to_point : IcpMethod::point_to_plane;
     o.method = m;
+    o.freeze_weak_directions = run == 3;
     o.max_iterations = m == IcpMethod::point_to_point ? 200 : 100;
     const auto r = register_icp(cad, *surface, nominal, o);
     ASSERT_TRUE(r) << r.error().message;
@@ -63,7 +66,8 @@ TEST(WeldTeeData, CadOntoTableScanFromNominal) {
     const Vec3 t = r->T_scan_cad.translation() - nominal.translation();
     std::printf("tee %s: %.3f deg, %.3f mm from nominal (dx %.2f dy %.2f dz %.2f), %d iterations (%s), fitness %.3f, "
                 "rmse %.3f mm, %.1f ms\n",
-                m == IcpMethod::point_to_plane ? "point_to_plane" : m == IcpMethod::symmetric ? "symmetric" : "point_to_point",
+                run == 3 ? "point_to_plane, weak directions frozen"
+                : m == IcpMethod::point_to_plane ? "point_to_plane" : m == IcpMethod::symmetric ? "symmetric" : "point_to_point",
                 deg, mm, t.x(), t.y(), t.z(), r->iterations, to_string(r->stop), r->fitness, r->rmse_mm, r->timing.total_ms);
     for (const auto& w : r->warnings) std::printf("  warning: %s\n", w.c_str());
     const Eigen::Matrix<double, 6, 1> weakest = r->conditioning.eigenvectors.col(0);
@@ -78,8 +82,9 @@ TEST(WeldTeeData, CadOntoTableScanFromNominal) {
     EXPECT_LT(std::abs(t.y()), 2.0);
     EXPECT_LT(std::abs(t.x()), 6.0);
     // Along the weak x direction the symmetric and point-to-point updates keep creeping (a few
-    // µm per iteration), so only point-to-plane is required to meet its stopping rule.
-    if (m == IcpMethod::point_to_plane) {
+    // µm per iteration), and with frozen weak directions the weak set flickers around the
+    // threshold: only plain point-to-plane is required to meet its stopping rule.
+    if (run == 0) {
       EXPECT_TRUE(r->converged) << r->stop_message;
     }
     // …and the registration says so: sliding along x is the weakly constrained direction.
