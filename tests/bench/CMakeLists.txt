@@ -8,7 +8,7 @@ add_custom_target(bench_http
   USES_TERMINAL)
 # Open3D is only a peer to compare against; without it the comparison column is left out.
 find_package(Open3D QUIET)
-foreach(dir cad_pick cad_visible cad_http scan_decode registration_icp)
+foreach(dir cad_pick cad_visible cad_http scan_decode registration_icp registration_rmse registration_verify)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
