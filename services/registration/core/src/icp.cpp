@@ -97,8 +97,12 @@ tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, 
     prev_rmse = rmse;
     tc = Clock::now();
     detail::robust_weights(c, options);
-    auto step = detail::solve_step(c, options.method, options.threads);
-    if (step && options.freeze_weak_directions) {
+    // Frozen weak directions: the linear objectives solve in the strong eigen-directions only;
+    // the closed-form point-to-point step is projected onto them.
+    const bool linear = options.method != IcpMethod::point_to_point;
+    auto step = detail::solve_step(c, options.method, options.threads,
+                                   options.freeze_weak_directions && linear ? options.weak_direction_ratio : 0);
+    if (step && options.freeze_weak_directions && !linear) {
       const Conditioning cond = detail::conditioning_of(c, options.weak_direction_ratio);
       if (!cond.weak.empty()) step = detail::without_weak_directions(*step, cond, options.weak_direction_ratio);
     }

@@ -35,8 +35,10 @@ double rmse_of(const Correspondences& c);
 // Fills c.w from the kernel; returns the scale used.
 double robust_weights(Correspondences& c, const IcpOptions& o);
 
-// One update ΔT (applied on the left: T ← ΔT·T), or nullopt when the system is singular.
-std::optional<Eigen::Isometry3d> solve_step(const Correspondences& c, IcpMethod method, unsigned threads);
+// One update ΔT (applied on the left: T ← ΔT·T), or nullopt when the system is singular. The
+// linear objectives get no update along directions with λ < max(1e-3, null_ratio) × λmax.
+std::optional<Eigen::Isometry3d> solve_step(const Correspondences& c, IcpMethod method, unsigned threads,
+                                           double null_ratio = 0);
 
 Conditioning conditioning_of(const Correspondences& c, double weak_ratio);
 

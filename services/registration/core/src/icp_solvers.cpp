@@ -1,6 +1,7 @@
 // The three ICP updates. All are linearised about the weighted centroid c of the current pairs
 // so that the 6×6 systems are well scaled; sums run in parallel chunks and are added in chunk
 // order (deterministic for a given thread count).
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
@@ -66,7 +67,7 @@ Eigen::Matrix3d rotation_of(const Vec3& a) {
 // guess (the nominal placement), and the conditioning report names them.
 constexpr double kNullRatio = 1e-3;
 
-std::optional<Vec6> solve6(const Normal6& s, double length_mm) {
+std::optional<Vec6> solve6(const Normal6& s, double length_mm, double null_ratio) {
   Vec6 scale;
   scale << Vec3::Constant(1 / length_mm), Vec3::Ones();
   const Mat6 A = scale.asDiagonal() * s.A * scale.asDiagonal();
@@ -77,7 +78,7 @@ std::optional<Vec6> solve6(const Normal6& s, double length_mm) {
   if (!(lambda(5) > 0)) return std::nullopt;
   Vec6 y = Vec6::Zero();
   for (int k = 0; k < 6; ++k) {
-    if (lambda(k) > kNullRatio * lambda(5)) y(k) = -eig.eigenvectors().col(k).dot(b) / lambda(k);
+    if (lambda(k) > std::max(kNullRatio, null_ratio) * lambda(5)) y(k) = -eig.eigenvectors().col(k).dot(b) / lambda(k);
   }
   const Vec6 x = scale.asDiagonal() * (eig.eigenvectors() * y);
   if (!x.allFinite()) return std::nullopt;
@@ -110,7 +111,8 @@ std::optional<Eigen::Isometry3d> point_to_point(const Correspondences& c, const 
 }
 
 // Linearised n_q·(R·p + t − q) with R ≈ I + [a]×, about c: J = [(p − c)×n; n].
-std::optional<Eigen::Isometry3d> point_to_plane(const Correspondences& c, const Vec3& centre, unsigned threads) {
+std::optional<Eigen::Isometry3d> point_to_plane(const Correspondences& c, const Vec3& centre, unsigned threads,
+                                               double null_ratio) {
   const Normal6 s = reduce<Normal6>(c, threads, [&](Normal6& a, std::size_t i) {
     const Vec3& n = c.nq[i];
     Vec6 J;
@@ -120,7 +122,7 @@ std::optional<Eigen::Isometry3d> point_to_plane(const Correspondences& c, const 
   });
   Normal6 full = s;
   full.A = s.A.selfadjointView<Eigen::Upper>();
-  const auto x = solve6(full, length_scale(c, centre));
+  const auto x = solve6(full, length_scale(c, centre), null_ratio);
   if (!x) return std::nullopt;
   Eigen::Isometry3d dT = Eigen::Isometry3d::Identity();
   dT.linear() = rotation_of(x->head<3>());
@@ -130,7 +132,8 @@ std::optional<Eigen::Isometry3d> point_to_plane(const Correspondences& c, const 
 
 // Paper eq. 9, Rusinkiewicz 2019: (R·p − R⁻¹·q)·(n_p + n_q) with both points rotated by half the
 // angle; linearised in ã = a·tan θ, t̃ = t / cos θ, applied as R·T(t)·R about c.
-std::optional<Eigen::Isometry3d> symmetric(const Correspondences& c, const Vec3& centre, unsigned threads) {
+std::optional<Eigen::Isometry3d> symmetric(const Correspondences& c, const Vec3& centre, unsigned threads,
+                                          double null_ratio) {
   const Normal6 s = reduce<Normal6>(c, threads, [&](Normal6& a, std::size_t i) {
     const Vec3 nq = c.nq[i].dot(c.np[i]) < 0 ? Vec3(-c.nq[i]) : c.nq[i];
     const Vec3 n = c.np[i] + nq;
@@ -142,7 +145,7 @@ std::optional<Eigen::Isometry3d> symmetric(const Correspondences& c, const Vec3&
   });
   Normal6 full = s;
   full.A = s.A.selfadjointView<Eigen::Upper>();
-  const auto x = solve6(full, length_scale(c, centre));
+  const auto x = solve6(full, length_scale(c, centre), null_ratio);
   if (!x) return std::nullopt;
   const Vec3 at = x->head<3>();
   const double theta = std::atan(at.norm());
@@ -157,7 +160,8 @@ std::optional<Eigen::Isometry3d> symmetric(const Correspondences& c, const Vec3&
 
 }  // namespace
 
-std::optional<Eigen::Isometry3d> solve_step(const Correspondences& c, IcpMethod method, unsigned threads) {
+std::optional<Eigen::Isometry3d> solve_step(const Correspondences& c, IcpMethod method, unsigned threads,
+                                           double null_ratio) {
   const Centroids m = reduce<Centroids>(c, threads, [&](Centroids& a, std::size_t i) {
     a.p += c.w[i] * c.p[i], a.q += c.w[i] * c.q[i], a.w += c.w[i];
   });
@@ -165,8 +169,8 @@ std::optional<Eigen::Isometry3d> solve_step(const Correspondences& c, IcpMethod 
   const Centroids mean{m.p / m.w, m.q / m.w, 1};
   switch (method) {
     case IcpMethod::point_to_point: return point_to_point(c, mean, threads);
-    case IcpMethod::point_to_plane: return point_to_plane(c, mean.p, threads);
-    case IcpMethod::symmetric: return symmetric(c, mean.p, threads);
+    case IcpMethod::point_to_plane: return point_to_plane(c, mean.p, threads, null_ratio);
+    case IcpMethod::symmetric: return symmetric(c, mean.p, threads, null_ratio);
   }
   return std::nullopt;
 }

@@ -44,9 +44,10 @@ struct IcpOptions {
   std::size_t min_points = 10;         // fewer sample points → too_few_points
   double unit_ratio_limit = 100;       // extent ratio beyond which the units are suspect
   double weak_direction_ratio = 0.05;  // conditioning: λ/λmax below this = weakly constrained
-  // Degeneracy-aware updates (after Zhang, Kaess & Singh 2016): each step is projected onto the
-  // well-constrained directions, so the pose keeps its initial value (the nominal placement)
-  // along the weak ones instead of drifting with noise and borders. Off by default.
+  // Degeneracy-aware updates (after Zhang, Kaess & Singh 2016): each step moves only along the
+  // well-constrained directions (λ/λmax ≥ weak_direction_ratio; always so below 1e-3), so the
+  // pose keeps its initial value (the nominal placement) along the weak ones instead of drifting
+  // with noise and borders. Off by default.
   bool freeze_weak_directions = false;
   unsigned threads = 0;                // 0 = one per core
 };
