@@ -85,6 +85,18 @@ TEST_F(Register, AStraightSeamOnTwoPlatesIsReportedAsWeakAlongTheSeam) {
   EXPECT_LT(weak[0]["ratio"].get<double>(), 0.05);
   ASSERT_FALSE(out["warnings"].empty());
   EXPECT_NE(out["warnings"][0].get<std::string>().find("weakly constrained"), std::string::npos);
+
+  // With freeze_weak_directions the pose keeps its nominal x while y and z are measured.
+  Eigen::Isometry3d moved = Eigen::Isometry3d::Identity();
+  moved.translation() = Eigen::Vector3d(3, 0.5, 0.5);
+  nlohmann::json body = request("cloud", store(geom::encode_ply(geom::transformed(sample(l_shape, 1.5, 0.4), moved))));
+  body["options"] = {{"freeze_weak_directions", true}};
+  r = register_scan(body);
+  ASSERT_EQ(r.status, 200u) << r.body;
+  const Eigen::Vector3d t = geom::decode_transform(nlohmann::json::parse(r.body)["transform"])->translation();
+  EXPECT_NEAR(t.x(), 0.0, 0.05);
+  EXPECT_NEAR(t.y(), 0.5, 0.05);
+  EXPECT_NEAR(t.z(), 0.5, 0.05);
 }
 
 TEST_F(Register, AScanOneMetreAwayIsANoOverlapResultNotAnError) {
