@@ -1,4 +1,5 @@
 // seampath-orchestrator: artifact store and job sequencing (DESIGN.md §5, default port 8080).
+#include <cstdlib>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
       ("scan-url", po::value<std::string>()->default_value("http://127.0.0.1:8082"), "scan service")
       ("registration-url", po::value<std::string>()->default_value("http://127.0.0.1:8083"), "registration service")
       ("export-url", po::value<std::string>()->default_value("http://127.0.0.1:8084"), "export service")
+      ("service-token", po::value<std::string>()->default_value(""), "bearer token sent to the compute services (when they require one)")
       ("job-workers", po::value<unsigned>()->default_value(2), "jobs run at once")
       ("job-queue", po::value<std::size_t>()->default_value(64), "jobs waiting for a worker before 429")
       ("step-timeout-ms", po::value<unsigned>()->default_value(120'000), "read timeout of one service call")
@@ -52,10 +54,13 @@ int main(int argc, char** argv) {
     if (!job_store) throw std::runtime_error(job_store.error());
     jobs = std::move(*job_store);
 
-    seampath::orchestrator_steps::ServiceUrls urls{o["cad-url"].as<std::string>(), o["scan-url"].as<std::string>(),
-                                                   o["registration-url"].as<std::string>(),
-                                                   o["export-url"].as<std::string>()};
+    seampath::orchestrator_steps::ServiceUrls urls;
+    urls.cad = o["cad-url"].as<std::string>();
+    urls.scan = o["scan-url"].as<std::string>();
+    urls.registration = o["registration-url"].as<std::string>();
+    urls.exporter = o["export-url"].as<std::string>();
     urls.step_timeout = std::chrono::milliseconds(o["step-timeout-ms"].as<unsigned>());
+    urls.token = o["service-token"].as<std::string>();
     auto made = seampath::orchestrator_steps::make_http_step_executor(urls);
     if (!made) throw std::invalid_argument(made.error());
     executor = std::move(*made);
@@ -71,5 +76,9 @@ int main(int argc, char** argv) {
     seampath::orchestrator_api::add_job_routes(ctx.router, *store, *jobs, *runner, routes);
     if (auto resumed = runner->start(); !resumed) throw std::runtime_error(resumed.error());
   };
-  return seampath::service::run_service(argc, argv, spec);
+  const int rc = seampath::service::run_service(argc, argv, spec);
+  // A job inside a long service call need not hold up the shutdown: its state is durable and
+  // the next start resumes it (the call is repeated), so exit without waiting for it.
+  if (runner && !runner->stop_for(std::chrono::seconds(5))) std::_Exit(rc);
+  return rc;
 }

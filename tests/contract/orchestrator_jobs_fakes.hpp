@@ -129,20 +129,38 @@ struct FakeCell {
     });
     registration.route("/v1/verify", [this](const nlohmann::json& b) {
       nlohmann::json cps = nlohmann::json::array();
-      for (const auto& cp : b["control_points"]) {
-        const double x = cp["p2"][0].get<double>() + 1;
-        cps.push_back({{"registered", {x, 0, 10}}, {"translated", {x, 0, 9.9}}, {"deviation_mm", 0.1}});
+      for (std::size_t k = 0; k < b["control_points"].size(); ++k) {
+        const auto& p2 = b["control_points"][k]["p2"];
+        const double x = p2[0].get<double>() + 1;
+        cps.push_back({{"index", k}, {"cad", p2}, {"registered", {x, 0, 10}}, {"translated", {x, 0, 9.9}},
+                       {"deviation_mm", 0.1}, {"offset_mm", 0.1}, {"missed", false}, {"approach", {x, 0, 49.9}},
+                       {"retreat", {x, 0, 49.9}}, {"orientation", {0.7071067811865476, 0, 0.7071067811865476, 0}},
+                       {"u", {0, 0, -1}}});
+      }
+      nlohmann::json reasons = nlohmann::json::array();
+      if (verdict != "proceed") {
+        reasons.push_back({{"kind", "local_rmse"}, {"threshold", "local_rmse_mm"}, {"value", 0.9}, {"limit", 0.5},
+                           {"control_points", {1}}, {"message", "local RMSE 0.9 mm > 0.5 mm"}});
       }
       return nlohmann::json{{"verdict", verdict},
-                            {"reasons", verdict == "proceed" ? nlohmann::json::array() : nlohmann::json::array({"local_rmse_mm"})},
+                            {"reasons", reasons},
                             {"global_rmse_mm", 0.12},
                             {"local_rmse_mm", 0.1},
+                            {"residuals", {{"rmse_mm", 0.12}, {"mean_mm", 0.1}, {"median_mm", 0.1}, {"p95_mm", 0.2},
+                                           {"max_mm", 0.3}, {"used", 900}, {"excluded", 100}, {"coverage", 0.9}, {"gate_mm", 5}}},
                             {"transform", {{1, 0, 0, 1}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}},
-                            {"control_points", cps}};
+                            {"icp", nlohmann::json::object()},
+                            {"control_points", cps},
+                            {"inputs", nlohmann::json::object()},
+                            {"timing_ms", nlohmann::json::object()}};
     });
     exporter.route("/v1/programs", [](const nlohmann::json&) {
       return nlohmann::json{{"programs", {{"rapid", fake_id('7')}, {"krl_src", fake_id('8')}, {"krl_dat", fake_id('9')},
-                                          {"xml", fake_id('a')}, {"json", fake_id('b')}}}};
+                                          {"xml", fake_id('a')}, {"json", fake_id('b')}}},
+                            {"files", {{{"key", "rapid"}, {"artifact", fake_id('7')}, {"file_name", "tee.mod"},
+                                        {"media_type", "text/plain"}, {"bytes", 100}}}},
+                            {"summary", nlohmann::json::object()},
+                            {"warnings", nlohmann::json::array()}};
     }, 201);
     for (auto* s : {&cad, &scan, &registration, &exporter}) s->start();
   }

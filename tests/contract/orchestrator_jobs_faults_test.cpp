@@ -131,6 +131,19 @@ TEST_F(OrchestratorJobs, SigkillMidJobThenRestartFinishesTheJob) {
   EXPECT_EQ(nlohmann::json::parse(get("/v1/jobs").body)["jobs"].size(), 1u);
 }
 
+TEST_F(OrchestratorJobs, SigtermDuringALongServiceCallExitsPromptlyAndTheJobResumes) {
+  cell_.registration.delay_ms = 8000;
+  start();
+  const std::string id = submit_ok(job_request());
+  wait_step_running(id, "verify");
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(orch_->stop(std::chrono::seconds(15)), 0);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(7));  // not the 8 s call
+  cell_.registration.delay_ms = 0;
+  start();
+  EXPECT_EQ(wait_final(id)["state"], "succeeded");
+}
+
 TEST_F(OrchestratorJobs, SigkillWithQueuedJobsLosesNone) {
   cell_.registration.delay_ms = 300;
   start({"--job-workers", "1"});

@@ -78,7 +78,7 @@ class OrchestratorJobs : public ::testing::Test {
                         {"robot_pose", {{"position", {0, 0, 500}}, {"quaternion", {0, 0, 1, 0}}}},
                         {"hand_eye", identity_pose()}}}},
             {"thresholds", {{"global_rmse_mm", 0.5}, {"local_rmse_mm", 0.5}}},
-            {"export", {{"formats", {"rapid", "krl", "xml", "json"}}, {"program_name", "tee"}}}};
+            {"export", {{"formats", {"rapid", "krl", "xml", "json"}}, {"settings", {{"program", "tee"}}}}}};
   }
   std::string submit_ok(const nlohmann::json& job) {
     auto r = submit(job);

@@ -2,6 +2,7 @@
 // cad, scan, registration and export services: a job runs to its result, requests are
 // validated (schema and artifacts), idempotency keys, listing, events, tokens and roles.
 #include <fstream>
+#include <set>
 
 #include "orchestrator_jobs_fixture.hpp"
 
@@ -44,8 +45,11 @@ TEST_F(OrchestratorJobs, JobRunsToSucceededWithTheResultOfDesignSection5) {
 
   // What the services were asked: the CAD with its units, the job's rays, the scanner's camera
   // as the view (projector as second centre), the verify inputs and the export block.
+  // Each request is valid against the receiving service's own schema.
   EXPECT_EQ(cell_.cad.last("/v1/meshes"), request["cad"]);
+  EXPECT_TRUE(matches_schema(cell_.cad.last("/v1/meshes").dump(), "cad-mesh-request.schema.json"));
   EXPECT_EQ(cell_.cad.last("/v1/meshes/{id}/path")["rays"], request["path"]["rays"]);
+  EXPECT_TRUE(matches_schema(cell_.cad.last("/v1/meshes/{id}/path").dump(), "cad-path-request.schema.json"));
   const auto visible = cell_.cad.last("/v1/meshes/{id}/visible");
   EXPECT_TRUE(matches_schema(visible.dump(), "cad-visible-request.schema.json"));
   const auto& camera = visible["view"]["perspective"];
@@ -57,11 +61,14 @@ TEST_F(OrchestratorJobs, JobRunsToSucceededWithTheResultOfDesignSection5) {
   EXPECT_NEAR(visible["second_centre"][2].get<double>(), 500, 1e-9);  // projector (400, 0, 0) → (−400, 0, 500)
   EXPECT_TRUE(matches_schema(cell_.scan.last("/v1/scans/decode").dump(), "scan-decode-request.schema.json"));
   const auto verify = cell_.registration.last("/v1/verify");
+  EXPECT_TRUE(matches_schema(verify.dump(), "registration-verify-request.schema.json"));
   EXPECT_EQ(verify["cad_sample"], fake_id('1'));
-  EXPECT_EQ(verify["scan"]["mesh"], fake_id('3'));
+  EXPECT_EQ(verify["scan"], nlohmann::json({{"mesh", fake_id('3')}}));  // the scanned surface
   EXPECT_EQ(verify["thresholds"]["local_rmse_mm"], 0.5);
+  EXPECT_EQ(verify["control_points"].size(), 2u);
   const auto exported = cell_.exporter.last("/v1/programs");
-  EXPECT_EQ(exported["program_name"], "tee");
+  EXPECT_TRUE(matches_schema(exported.dump(), "export-programs-request.schema.json"));
+  EXPECT_EQ(exported["settings"]["program"], "tee");
   EXPECT_EQ(exported["formats"], request["export"]["formats"]);
   ASSERT_EQ(exported["path"].size(), 2u);
   EXPECT_EQ(exported["path"][0]["weld"]["position"], nlohmann::json({1.0, 0.0, 9.9}));
@@ -73,7 +80,8 @@ TEST_F(OrchestratorJobs, FlaggedJobExportsNothing) {
   auto j = wait_final(submit_ok(job_request()));
   EXPECT_EQ(j["state"], "flagged");
   EXPECT_EQ(j["result"]["verdict"], "flagged");
-  EXPECT_EQ(j["result"]["reasons"], nlohmann::json::array({"local_rmse_mm"}));
+  ASSERT_EQ(j["result"]["reasons"].size(), 1u);
+  EXPECT_EQ(j["result"]["reasons"][0]["threshold"], "local_rmse_mm");
   EXPECT_TRUE(j["result"]["programs"].empty());
   EXPECT_EQ(step(j, "export")["state"], "skipped");
   EXPECT_EQ(cell_.exporter.calls("/v1/programs"), 0);
@@ -86,7 +94,7 @@ TEST_F(OrchestratorJobs, SeveralScansAreMergedAndOnlineModePicksOnTheScan) {
   auto j = wait_final(submit_ok(request));
   EXPECT_EQ(j["state"], "succeeded");
   EXPECT_EQ(cell_.scan.last("/v1/scans/merge")["patches"].size(), 2u);
-  EXPECT_EQ(cell_.registration.last("/v1/verify")["scan"]["cloud"], fake_id('4'));
+  EXPECT_EQ(cell_.registration.last("/v1/verify")["scan"], nlohmann::json({{"cloud", fake_id('4')}}));  // merged: no mesh
 
   request.erase("cad");
   auto online = wait_final(submit_ok(request));
@@ -123,6 +131,18 @@ TEST_F(OrchestratorJobs, InvalidRequestsAreRefusedWithPointers) {
   r = submit(clouds_only);
   ASSERT_TRUE(is_problem(r, 422));
   EXPECT_EQ(nlohmann::json::parse(r.body)["errors"][0]["pointer"], "/view");
+
+  // The pass-through blocks are checked against the services' own request schemas.
+  auto typo = good;
+  typo["export"]["settings"] = {{"programme", "x"}};
+  typo["registration"] = {{"method", "point_to_curve"}};
+  r = submit(typo);
+  ASSERT_TRUE(is_problem(r, 422));
+  p = nlohmann::json::parse(r.body);
+  std::set<std::string> pointers;
+  for (const auto& e : p["errors"]) pointers.insert(e["pointer"].get<std::string>());
+  EXPECT_TRUE(pointers.contains("/registration/method")) << r.body;
+  EXPECT_TRUE(pointers.contains("/export/settings/programme")) << r.body;
 
   EXPECT_TRUE(is_problem(call(http::Method::post, "/v1/jobs", "{not json"), 400));
   http::Headers text;

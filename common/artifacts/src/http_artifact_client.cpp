@@ -23,10 +23,10 @@ Error error_from_status(unsigned status, std::string_view what, const std::strin
 
 class HttpArtifactClient final : public ArtifactClient {
  public:
-  explicit HttpArtifactClient(http::Url url) : client_(std::move(url)) {}
+  HttpArtifactClient(http::Url url, std::string token) : client_(std::move(url)), token_(std::move(token)) {}
 
   Result<StoredArtifact> put(std::string_view bytes, std::string media_type) override {
-    http::Headers headers;
+    http::Headers headers = auth();
     headers.set("content-type", media_type);
     auto res = client_.request(http::Method::post, "/v1/artifacts", std::string(bytes), headers);
     if (!res) return fail(ErrorCode::unavailable, "artifact upload failed: " + res.error());
@@ -41,7 +41,7 @@ class HttpArtifactClient final : public ArtifactClient {
   }
 
   Result<Blob> get(const ArtifactId& id) override {
-    auto res = client_.request(http::Method::get, "/v1/artifacts/" + id.str());
+    auto res = client_.request(http::Method::get, "/v1/artifacts/" + id.str(), {}, auth());
     if (!res) return fail(ErrorCode::unavailable, "artifact download failed: " + res.error());
     if (res->status != 200) {
       return tl::make_unexpected(error_from_status(res->status, "artifact " + id.str(), res->body));
@@ -51,15 +51,21 @@ class HttpArtifactClient final : public ArtifactClient {
   }
 
  private:
+  http::Headers auth() const {
+    http::Headers h;
+    if (!token_.empty()) h.set("authorization", "Bearer " + token_);
+    return h;
+  }
   http::Client client_;
+  std::string token_;
 };
 
 }  // namespace
 
-Result<std::unique_ptr<ArtifactClient>> connect_artifacts_url(std::string_view url) {
+Result<std::unique_ptr<ArtifactClient>> connect_artifacts_url(std::string_view url, std::string bearer_token) {
   auto parsed = http::parse_url(url);
   if (!parsed) return fail(ErrorCode::unavailable, parsed.error());
-  return std::unique_ptr<ArtifactClient>(std::make_unique<HttpArtifactClient>(std::move(*parsed)));
+  return std::unique_ptr<ArtifactClient>(std::make_unique<HttpArtifactClient>(std::move(*parsed), std::move(bearer_token)));
 }
 
 }  // namespace seampath::artifacts

@@ -1,7 +1,32 @@
 #include "job_validation.hpp"
 
+#include "seampath/json/schema.hpp"
+
 namespace seampath::orchestrator_api {
 namespace {
+
+// A pass-through block is checked against the schema of the service request it ends up in, so
+// a typo fails the submission (422 at /export/settings/…) rather than the job's last step.
+void check_passthrough(const nlohmann::json& block, const char* schema, const std::string& base,
+                       nlohmann::json probe, std::vector<http::FieldProblem>& out) {
+  const auto& registry = json::SchemaRegistry::embedded();
+  if (!registry.has(schema)) return;
+  for (const auto& [key, value] : block.items()) probe[key] = value;
+  for (auto& e : registry.validate(schema, probe)) out.push_back({base + e.pointer, e.message});
+}
+
+void check_passthroughs(const nlohmann::json& request, std::vector<http::FieldProblem>& out) {
+  const std::string id = "sha256:" + std::string(64, '0');  // stands in for the step outputs
+  if (request.contains("registration")) {
+    check_passthrough(request["registration"], "registration-verify-request.schema.json", "/registration",
+                      {{"cad_sample", id}, {"scan", {{"cloud", id}}}, {"control_points", nlohmann::json::array()}}, out);
+  }
+  if (request.contains("export")) {
+    const nlohmann::json pose = {{"position", {0, 0, 0}}, {"quaternion", {1, 0, 0, 0}}};
+    check_passthrough(request["export"], "export-programs-request.schema.json", "/export",
+                      {{"formats", {"rapid"}}, {"path", {{{"approach", pose}, {"weld", pose}, {"retreat", pose}}}}}, out);
+  }
+}
 
 void check_artifact(const nlohmann::json& value, const std::string& pointer, const orchestrator::ArtifactStore& store,
                     std::vector<http::FieldProblem>& out) {
@@ -40,6 +65,7 @@ std::vector<http::FieldProblem> check_job_request(const nlohmann::json& request,
   if (request.contains("cad") && !any_image && !request.contains("view")) {
     out.push_back({"/view", "every scan is a cloud, so the view of the visible CAD surface must be given"});
   }
+  check_passthroughs(request, out);
   return out;
 }
 

@@ -17,7 +17,18 @@ StoreResult<std::size_t> JobRunner::start() {
     for (auto& id : *unfinished) queue_.push_back(std::move(id));
   }
   if (!unfinished->empty()) spdlog::info("resuming {} unfinished job(s)", unfinished->size());
-  for (unsigned i = 0; i < std::max(1u, config_.workers); ++i) threads_.emplace_back([this] { work(); });
+  {
+    std::lock_guard lock(mutex_);
+    live_ = std::max(1u, config_.workers);
+  }
+  for (unsigned i = 0; i < std::max(1u, config_.workers); ++i) {
+    threads_.emplace_back([this] {
+      work();
+      std::lock_guard lock(mutex_);
+      --live_;
+      exited_.notify_all();
+    });
+  }
   return unfinished->size();
 }
 
@@ -63,16 +74,20 @@ CancelOutcome JobRunner::cancel(const std::string& id) {
   return CancelOutcome::cancelled;
 }
 
-void JobRunner::stop() {
-  {
-    std::lock_guard lock(mutex_);
-    if (stopping_) return;
-    stopping_ = true;
-    for (auto& [id, control] : running_) control->shutdown();
-  }
+void JobRunner::stop() { stop_for(std::chrono::milliseconds::max()); }
+
+bool JobRunner::stop_for(std::chrono::milliseconds grace) {
+  std::unique_lock lock(mutex_);
+  stopping_ = true;
+  for (auto& [id, control] : running_) control->shutdown();
   wake_.notify_all();
+  auto done = [this] { return live_ == 0; };
+  if (grace == std::chrono::milliseconds::max()) exited_.wait(lock, done);
+  else if (!exited_.wait_for(lock, grace, done)) return false;
+  lock.unlock();
   for (auto& t : threads_) t.join();
   threads_.clear();
+  return true;
 }
 
 std::size_t JobRunner::queued() const {

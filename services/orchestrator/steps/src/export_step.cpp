@@ -1,9 +1,7 @@
-// export service adapter: POST /v1/programs (issue 6 point 1). Written against the issue text
-// before the service's schema existed; kept to this file so that it is easy to align.
-// Request: the job's `export` block as given (program name, tool, work object, speeds, zone,
-// process) with `formats` (default rapid, krl, xml, json) and `path`: per control point the
-// approach, weld and retreat poses in the base frame after registration and translation.
-// The response's files are normalised to {"programs": {key: artifact id}}.
+// export service adapter: POST /v1/programs (export-programs-request.schema.json).
+// Request: the job's `export` block as given (`formats`, default rapid, krl, xml, json, and
+// `settings`) and `path`: per control point the approach, weld and retreat poses in the base
+// frame after registration and translation. The response's files become {"programs": {key: id}}.
 #include "steps.hpp"
 
 #include "seampath/orchestrator/job_result.hpp"

@@ -37,7 +37,7 @@ tl::expected<std::unique_ptr<orchestrator::StepExecutor>, std::string> make_http
   auto service = [&](std::string name, const std::string& url) -> tl::expected<Service, std::string> {
     auto parsed = http::parse_url(url);
     if (!parsed) return tl::make_unexpected(name + " URL: " + parsed.error());
-    return Service{std::move(name), url, http::Client(*parsed, config)};
+    return Service{std::move(name), url, http::Client(*parsed, config), urls.token};
   };
   auto cad = service("cad", urls.cad);
   auto scan = service("scan", urls.scan);

@@ -10,6 +10,7 @@ orchestrator::StepOutcome call_json(const Service& service, std::string_view tar
   http::Headers headers;
   headers.set("content-type", "application/json");
   headers.set("accept", "application/json");
+  if (!service.token.empty()) headers.set("authorization", "Bearer " + service.token);
   auto res = service.client.request(http::Method::post, target,
                                     body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), headers);
   if (!res) {

@@ -14,6 +14,7 @@ struct Service {
   std::string name;  // "cad", …
   std::string url;
   http::Client client;
+  std::string token;  // "" = none
 };
 
 // Connection errors, timeouts, 408, 429 and 5xx are retryable; other 4xx are not (the request

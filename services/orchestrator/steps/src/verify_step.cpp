@@ -1,8 +1,9 @@
-// registration service adapter: POST /v1/verify (issue 5 point 5). Written against the issue
-// text before the service's schema existed; kept to this file so that it is easy to align.
-// Request: the visible CAD sample, the scan (cloud, plus the scanned mesh where one exists),
-// the control points of the path step, the job's thresholds and any `registration` options.
-// The response is normalised to the form job_result.hpp documents.
+// registration service adapter: POST /v1/verify (registration-verify-request.schema.json).
+// Request: the visible CAD sample, the scan (its scanned mesh where there is one, which the
+// service measures against as a surface, else the cloud: the schema takes one of them), the
+// cad path step's control points as they are, the job's thresholds and `registration` options.
+// The response (registration-verify-response.schema.json) is normalised to the form
+// job_result.hpp documents; it is also kept whole as service_response.
 #include "steps.hpp"
 
 #include "seampath/orchestrator/job_plan.hpp"
@@ -12,16 +13,13 @@ namespace {
 
 nlohmann::json verify_body(const StepContext& ctx) {
   const auto& scan = ctx.outputs.at(orchestrator::final_scan_step(ctx.request));
-  nlohmann::json scan_ref = {{"cloud", scan["cloud"]}};
-  if (scan.contains("mesh")) scan_ref["mesh"] = scan["mesh"];
-  nlohmann::json cps = nlohmann::json::array();
-  for (const auto& cp : ctx.outputs.at("path")["control_points"]) {
-    cps.push_back({{"p1", cp["p1"]}, {"p2", cp["p2"]}, {"u", cp["u"]}});
-  }
+  nlohmann::json scan_ref = scan.contains("mesh") ? nlohmann::json{{"mesh", scan["mesh"]}}
+                                                   : nlohmann::json{{"cloud", scan["cloud"]}};
+  const nlohmann::json& cps = ctx.outputs.at("path")["control_points"];
   nlohmann::json body = ctx.request.value("registration", nlohmann::json::object());
   body["cad_sample"] = ctx.outputs.at("visible")["cloud"];
   body["scan"] = std::move(scan_ref);
-  body["control_points"] = std::move(cps);
+  body["control_points"] = cps;
   nlohmann::json thresholds = {{"global_rmse_mm", 0.5}, {"local_rmse_mm", 0.5}};
   if (ctx.request.contains("thresholds")) thresholds.update(ctx.request["thresholds"]);
   body["thresholds"] = std::move(thresholds);

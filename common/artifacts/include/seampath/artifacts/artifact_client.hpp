@@ -30,8 +30,9 @@ class ArtifactClient {
   virtual Result<Blob> get(const ArtifactId& id) = 0;
 };
 
-// "http://host:port" of the orchestrator.
-Result<std::unique_ptr<ArtifactClient>> connect_artifacts_url(std::string_view url);
+// "http://host:port" of the orchestrator; a non-empty bearer token is sent with every request
+// (the orchestrator's artifact routes need one when it has tokens configured).
+Result<std::unique_ptr<ArtifactClient>> connect_artifacts_url(std::string_view url, std::string bearer_token = {});
 // A directory laid out like the orchestrator's blob store, media types beside the blobs.
 Result<std::unique_ptr<ArtifactClient>> open_artifacts_dir(const std::filesystem::path& dir);
 

@@ -44,6 +44,9 @@ class JobRunner {
   // Interrupts backoff waits, lets running steps finish, joins the workers. Running jobs stay
   // running in the store and are resumed by the next start().
   void stop();
+  // stop(), but gives up waiting after `grace` and returns false while a worker is still inside
+  // a service call; the caller may then exit without joining, since all state is in the store.
+  bool stop_for(std::chrono::milliseconds grace);
 
   std::size_t queued() const;
 
@@ -58,6 +61,8 @@ class JobRunner {
   std::deque<std::string> queue_;
   std::map<std::string, std::shared_ptr<JobControl>> running_;
   bool stopping_ = false;
+  unsigned live_ = 0;  // workers not yet returned
+  std::condition_variable exited_;
   std::vector<std::thread> threads_;
 };
 

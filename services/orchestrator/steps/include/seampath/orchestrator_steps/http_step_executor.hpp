@@ -14,6 +14,7 @@ struct ServiceUrls {
   std::string cad, scan, registration, exporter;
   std::chrono::milliseconds connect_timeout{2'000};
   std::chrono::milliseconds step_timeout{120'000};  // read timeout of one service call
+  std::string token;  // bearer token sent to the services (when they have tokens configured)
 };
 
 // Fails on a malformed URL.
