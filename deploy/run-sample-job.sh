@@ -3,33 +3,41 @@
 # loopback (deploy/launch.sh), checks their health, runs the sample job, and stops them again
 # (also on failure or Ctrl-C). Exits non-zero on any failure, a non-graceful shutdown included.
 #
-#   deploy/run-sample-job.sh [--base-port N]     (default 8080; 0 = ephemeral ports)
+#   deploy/run-sample-job.sh [--base-port N] [--build-dir DIR --no-build]
+#     --base-port N   first port (default 8080; 0 = ephemeral ports)
+#     --build-dir DIR use the binaries of another build (with --no-build: as they are)
 #
 # Build: Release, tests and benchmarks off, into build-release/ (kept apart from build/, which
 # deploy/run-tests.sh configures with tests on, so neither invalidates the other).
 #
-# The sample job, for now: upload the tee-joint CAD mesh of the shared test data
-# (../shared/data/weld_tee/8in10in_tee_01.ply) to the orchestrator's artifact store, fetch it
-# back, check that the returned id is the sha256 of the bytes; then the CAD steps: load it in
-# the cad service (metres → mm), pick two weld points, build their tool frames, and sample the
-# surface visible from above; then the scan step: simulate the structured-light image of the tee
-# and decode it back into points and a scanned mesh.
-# The welding pipeline (POST /v1/jobs) joins here once the services implement it.
+# The sample job: after an artifact round trip of the shared tee CAD file (upload, fetch back,
+# sha256 check), the welding method end to end on a sample T-joint (tools/workpiece): the part
+# is generated, placed in the cell off its nominal pose by a known transform, its stripe image is
+# simulated by the scan service, and a job (POST /v1/jobs) with three picks along the seam runs
+# through cad, scan, registration and export. It prints the verdict, the global and local RMSE,
+# each control point's deviation and its distance from where the seam really is, and where the
+# RAPID, KRL and XML programs were written (sample-job-output/, or $SEAMPATH_SAMPLE_OUT). A second
+# job on a deformed part (the web skewed 2° on the flange) must come back flagged, with reasons
+# and no programs.
 set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$repo"
 
 base_port=8080
+build_dir_arg=""
+no_build=0
 while (($#)); do
   case $1 in
     --base-port) base_port=${2:?--base-port needs a value}; shift 2 ;;
+    --build-dir) build_dir_arg=${2:?--build-dir needs a value}; shift 2 ;;
+    --no-build) no_build=1; shift ;;
     -h | --help) sed -n '2,/^set -euo/{/^set -euo/d;s/^# \{0,1\}//;p}' "$0"; exit 0 ;;
     *) echo "run-sample-job.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 
-build_dir="$repo/build-release"
+build_dir="${build_dir_arg:-$repo/build-release}"
 data_dir="$repo/../shared/data"
 sample="$data_dir/weld_tee/8in10in_tee_01.ply"
 sample_type="application/x-ply"  # PLY has no registered media type; the store keeps what we send
@@ -64,15 +72,17 @@ trap 'cleanup $?' EXIT
 trap 'exit 130' INT
 trap 'exit 143' TERM
 
-step "installing dependencies (deploy/install-deps.sh)"
-deploy/install-deps.sh
+if ((!no_build)); then
+  step "installing dependencies (deploy/install-deps.sh)"
+  deploy/install-deps.sh
 
-step "building (Release, into build-release/)"
-build_start=$SECONDS
-cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DSEAMPATH_BUILD_TESTS=OFF -DSEAMPATH_BUILD_BENCH=OFF
-cmake --build "$build_dir"
-echo "build: $((SECONDS - build_start)) s"
+  step "building (Release, into $(basename "$build_dir")/)"
+  build_start=$SECONDS
+  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DSEAMPATH_BUILD_TESTS=OFF -DSEAMPATH_BUILD_BENCH=OFF
+  cmake --build "$build_dir"
+  echo "build: $((SECONDS - build_start)) s"
+fi
 
 [[ -f $sample ]] || fail "sample data not found: $sample (the shared test data lives in ../shared/data)"
 
@@ -136,8 +146,6 @@ cmp -s "$sample" "$fetched" || fail "fetched bytes differ from $sample"
 content_type="$(sed -n -E 's/^[Cc]ontent-[Tt]ype:[[:space:]]*([^[:space:]]+).*/\1/p' "$run_dir/fetched.headers" | tail -n1)"
 [[ $content_type == "$sample_type" ]] || fail "GET answered Content-Type '$content_type', expected $sample_type"
 
-step "sample job: the CAD steps of the method on $(basename "$sample") (cad service)"
-cad="$SEAMPATH_CAD_URL"
 call() {  # call METHOD URL [JSON]: prints the body; fails unless 2xx
   local out code
   out="$(curl -sS -m 60 "${auth[@]}" -X "$1" -H 'Content-Type: application/json' ${3:+--data-binary "$3"} \
@@ -146,41 +154,95 @@ call() {  # call METHOD URL [JSON]: prints the body; fails unless 2xx
   [[ $code == 2* ]] || fail "$1 $2 answered $code: ${out%$'\n'*}"
   printf '%s' "${out%$'\n'*}"
 }
-mesh="$(call POST "$cad/v1/meshes" "{\"artifact\": \"$id\", \"units\": \"m\"}")"
-mesh_id="$(jq -r .mesh_id <<<"$mesh")"
-echo "mesh:      $(jq -c '{triangles, vertices, bbox, warnings}' <<<"$mesh")"
-# Two weld control points picked from above on the horizontal tube (top face at z = 25.4 mm).
-rays='[{"origin":[100,0,400],"direction":[0,0,-1]},{"origin":[150,0,400],"direction":[0,0,-1]}]'
-picks="$(call POST "$cad/v1/meshes/$mesh_id/pick" "{\"rays\": $rays}")"
-echo "picks:     $(jq -c '[.hits[] | {p1, p2}]' <<<"$picks")"
-[[ "$(jq '[.hits[] | select(.hit)] | length' <<<"$picks")" == 2 ]] || fail "the sample rays should both hit the tee"
-path="$(call POST "$cad/v1/meshes/$mesh_id/path" "{\"rays\": $rays}")"
-echo "frames:    $(jq -c '[.control_points[] | {weld: .weld.position, quaternion: .weld.quaternion, angles_deg: .weld.angles_deg}]' <<<"$path")"
-visible="$(call POST "$cad/v1/meshes/$mesh_id/visible" \
-  '{"view": {"orthographic": {"direction": [0, 0, -1]}}, "max_points": 5000, "seed": 1}')"
-echo "visible:   $(jq -c . <<<"$visible")"
+upload() {  # upload FILE MEDIA_TYPE: prints the artifact id
+  local body
+  body="$(curl -fsS -m 60 "${auth[@]}" -X POST -H "Content-Type: $2" --data-binary "@$1" "$orch/v1/artifacts")" ||
+    fail "upload of $1 failed"
+  jq -r .id <<<"$body"
+}
 
-step "sample job: the scan step on a simulated structured-light image of the tee (scan service)"
-scan="$SEAMPATH_SCAN_URL"
-# The example scanner of the tests with a narrow working range around the tee's front face
-# (d = 375 mm), so that each stripe peak has at most two candidate indices (DESIGN.md §4).
-calibration='{"Ds":150,"Dp":400,"W":4,"P":0.0007142857142857143,"v0":511.5,"h0":639.5,"width":1280,"height":1024,"n_min":10,"n_max":70,"depth_range_mm":[370,380]}'
-identity='{"position":[0,0,0],"quaternion":[1,0,0,0]}'
-# The tee turned 90° about z (its tube along y) and lifted into the scanner's field of view.
-tee_pose='{"position":[0,-54,40],"quaternion":[0.7071067811865476,0,0,0.7071067811865476]}'
-simulated="$(call POST "$scan/v1/scans/simulate" "{\"mesh\": \"$id\", \"units\": \"m\", \"mesh_pose\": $tee_pose, \"calibration\": $calibration, \"robot_pose\": $identity, \"hand_eye\": $identity, \"options\": {\"noise_sigma\": 2}}")"
-echo "simulated: $(jq -c . <<<"$simulated")"
-decoded="$(call POST "$scan/v1/scans/decode" "{\"image\": $(jq .image <<<"$simulated"), \"calibration\": $calibration, \"robot_pose\": $identity, \"hand_eye\": $identity}")"
-echo "decoded:   $(jq -c . <<<"$decoded")"
-(( $(jq .points <<<"$decoded") > 1000 )) || fail "the simulated tee should decode to thousands of points"
+out_dir="${SEAMPATH_SAMPLE_OUT:-$repo/sample-job-output}"
+mkdir -p "$out_dir"
+workpiece="$build_dir/tools/workpiece/seampath-workpiece"
+"$workpiece" tjoint "$run_dir/tjoint.ply"
+"$workpiece" tjoint --web-skew-deg 2 "$run_dir/tjoint-skewed.ply"
+"$workpiece" cell "$run_dir/cell.json"
+"$workpiece" cell --deformed "$run_dir/cell-deformed.json"
+cad_id="$(upload "$run_dir/tjoint.ply" application/x-ply)"
+
+# welding_job NAME REAL_PART_PLY CELL_JSON EXPECT: simulates the scan of the real part where it
+# really lies, submits the job with the nominal CAD, waits for it and prints what it found.
+welding_job() {
+  local name=$1 part=$2 cell_file=$3 expect=$4 cell real_id sim image request accepted job_id job state
+  cell="$(cat "$cell_file")"
+  real_id="$(upload "$part" application/x-ply)"
+  # The scanner: the scan service's simulator renders what the structured-light camera would
+  # capture of the real part (noise σ = 2 grey levels).
+  sim="$(call POST "$SEAMPATH_SCAN_URL/v1/scans/simulate" "$(jq -c --arg mesh "$real_id" \
+    '{mesh: $mesh, units: "mm", mesh_pose: .true_pose, calibration, robot_pose, hand_eye,
+      options: {noise_sigma: 2, seed: 7}}' <<<"$cell")")"
+  image="$(jq -r .image <<<"$sim")"
+  request="$(jq -c --arg cad "$cad_id" --arg image "$image" \
+    '{cad: {artifact: $cad, units: "mm", pose: .nominal_pose},
+      path: {rays: .rays},
+      scans: [{image: $image, calibration, robot_pose, hand_eye}],
+      thresholds: {global_rmse_mm: 0.3, local_rmse_mm: 0.3},
+      export: {formats: ["rapid", "krl", "xml", "json"]}}' <<<"$cell")"
+  local t0=$SECONDS
+  accepted="$(call POST "$orch/v1/jobs" "$request")"
+  job_id="$(jq -r .id <<<"$accepted")"
+  echo "job $job_id submitted ($name)"
+  for _ in $(seq 1 600); do
+    job="$(call GET "$orch/v1/jobs/$job_id")"
+    state="$(jq -r .state <<<"$job")"
+    [[ $state == succeeded || $state == flagged || $state == failed || $state == cancelled ]] && break
+    sleep 0.2
+  done
+  echo "state:     $state after $((SECONDS - t0)) s; steps: $(jq -c '[.steps[] | "\(.name): \(.state)"]' <<<"$job")"
+  [[ $state == succeeded || $state == flagged ]] || fail "job $job_id ended $state: $(jq -c .error <<<"$job")"
+  jq -r --argjson truth "$(jq -c .true_seam_points <<<"$cell")" '.result |
+    "verdict:   \(.verdict)",
+    "RMSE:      global \(.global_rmse_mm * 1000 | round / 1000) mm, local \(.local_rmse_mm * 1000 | round / 1000) mm (thresholds 0.3 / 0.3)",
+    (.control_points | to_entries[] | .key as $k | .value as $c |
+      "control point \($k): deviation \($c.deviation_mm * 1000 | round / 1000) mm, \(
+        [range(3) | ($c.translated[.] - $truth[$k][.]) | . * .] | add | sqrt * 1000 | round / 1000
+      ) mm from the true seam point"),
+    (.reasons // [] | .[] | "reason:    \(.message // .)")' <<<"$job"
+  local verdict
+  verdict="$(jq -r .result.verdict <<<"$job")"
+  [[ $verdict == "$expect" ]] || fail "job $job_id ($name): verdict $verdict, expected $expect"
+  if [[ $expect == proceed ]]; then
+    # Every translated control point within 0.3 mm of where the seam really is.
+    jq -e --argjson truth "$(jq -c .true_seam_points <<<"$cell")" \
+      '[.result.control_points | to_entries[] | .key as $k | .value.translated as $t |
+        ([range(3) | ($t[.] - $truth[$k][.]) | . * .] | add | sqrt)] | all(. < 0.3)' <<<"$job" >/dev/null ||
+      fail "a control point is more than 0.3 mm from the true seam point"
+    local key file
+    for key in $(jq -r '.result.programs | keys[]' <<<"$job"); do
+      case $key in rapid) file=SEAMPATH.mod ;; krl_src) file=seampath.src ;; krl_dat) file=seampath.dat ;;
+        xml) file=seampath.xml ;; json) file=seampath.json ;; ls) file=SEAMPATH.LS ;; csv) file=seampath.csv ;; *) file=$key ;; esac
+      curl -fsS -m 30 "${auth[@]}" -o "$out_dir/$file" "$orch/v1/artifacts/$(jq -r ".result.programs.$key" <<<"$job")" ||
+        fail "download of the $key program failed"
+      echo "program:   $key → $out_dir/$file"
+    done
+    [[ -s $out_dir/SEAMPATH.mod ]] || fail "no RAPID program was written"
+    grep -c "CONST robtarget" "$out_dir/SEAMPATH.mod" | sed 's/^/RAPID:     robtargets: /'
+  else
+    [[ "$(jq '.result.programs | length' <<<"$job")" == 0 ]] || fail "a flagged job must export nothing"
+    echo "programs:  none (flagged)"
+  fi
+}
+
+step "sample job: welding job on the sample T-joint, off its nominal pose by 1° and 2.5 mm"
+welding_job "T-joint" "$run_dir/tjoint.ply" "$run_dir/cell.json" proceed
+
+step "sample job: the same job on a deformed part (web skewed 2° on the flange)"
+welding_job "deformed T-joint" "$run_dir/tjoint-skewed.ply" "$run_dir/cell-deformed.json" flagged
 
 step "outcome"
 echo "services (all healthy):"
 for name in orchestrator cad scan registration export; do
   echo "  ${health[$name]}"
 done
-echo "sample job: artifact $id"
-echo "  $(basename "$sample"): $size bytes, $sample_type; uploaded, fetched back, sha256 and bytes identical"
-echo "cad: mesh $mesh_id, 2 control points with tool frames, $(jq .count <<<"$visible") visible-surface samples ($(jq -r .cloud <<<"$visible"))"
-echo "scan: simulated image of the tee decoded to $(jq .points <<<"$decoded") points on $(jq .report.stripes_found <<<"$decoded") stripes ($(jq -r .cloud <<<"$decoded"))"
-echo "  (registration, export and jobs land with issues 5-7; the sample job runs what exists)"
+echo "artifact round trip: $(basename "$sample"), $size bytes, $sample_type; sha256 and bytes identical"
+echo "welding job: T-joint proceeds with programs in $out_dir; the deformed T-joint is flagged"
