@@ -145,6 +145,19 @@ TEST_F(Verify, AShelfOffByOneAndAHalfMillimetresMovesItsControlPointAndFlagsTheP
   EXPECT_TRUE(cap) << out["reasons"];
 }
 
+TEST_F(Verify, OnAScannedMeshTheControlPointsHitItsTriangles) {
+  nlohmann::json body = request(plates(), known_T());
+  body["scan"] = {{"mesh", store(geom::encode_ply(geom::transformed(triangulate(plates(41.5), 40), known_T())))}};
+  body["initial_transform"] = geom::encode_transform(known_T());
+  body["options"] = {{"kernel", "tukey"}, {"kernel_scale_mm", 0.5}};
+  const auto out = verify(body);
+  EXPECT_TRUE(out["inputs"]["scan_mesh"]);
+  EXPECT_EQ(out["verdict"], "flagged");
+  EXPECT_LT(out["control_points"][0]["deviation_mm"].get<double>(), 0.01);
+  EXPECT_NEAR(out["control_points"][1]["deviation_mm"].get<double>(), 1.5, 0.01);  // a ray on a plane: exact
+  expect_point(out["control_points"][1]["surface_normal"], known_T().linear() * geom::Vec3(0, 0, 1), 1e-3);
+}
+
 TEST_F(Verify, NoOverlapIsAFlaggedResultWithoutAGlobalRmse) {
   Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
   far.translation() = Eigen::Vector3d(1000, 0, 0);

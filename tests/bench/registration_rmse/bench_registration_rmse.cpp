@@ -3,13 +3,14 @@
 // the goal: the ScanSurface (k-d tree, local planes on first use) is built over the 1 M scan
 // points and the 500 k model (CAD sample) points are measured against it, as POST /v1/verify does.
 // The reverse (a surface over the 500 k model, 1 M scan points as queries) is printed beside it.
-//   bench_registration_rmse [repeats = 5]
+//   bench_registration_rmse [repeats = 3]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "seampath/registration/residuals.hpp"
@@ -53,6 +54,18 @@ geom::PointCloud model_sample(std::size_t n, std::mt19937_64& rng) {
   return c;
 }
 
+// The same points ordered in 5 mm strips along x: the query order changes the cache behaviour of
+// the tree walks (surface_residuals queries in input order).
+geom::PointCloud in_strips(const geom::PointCloud& model) {
+  std::vector<std::size_t> order(model.points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto key = [&](std::size_t i) { return std::make_pair(std::floor(model.points[i].x() / 5), model.points[i].y()); };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  geom::PointCloud sorted = model;
+  for (std::size_t i = 0; i < order.size(); ++i) sorted.points[i] = model.points[order[i]], sorted.normals[i] = model.normals[order[i]];
+  return sorted;
+}
+
 double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
 
 struct Run {
@@ -86,11 +99,12 @@ void report(const char* name, const geom::PointCloud& surface_cloud, const geom:
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
+  const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
   std::mt19937_64 rng(5);
   const geom::PointCloud scan = organised_scan(1000, rng);  // 1,000,000 points, 0.5 mm grid
   const geom::PointCloud model = model_sample(500'000, rng);
-  report("the method's direction (model points vs the scanned surface)", scan, model, repeats);
+  report("the method's direction (model points, random order, vs the scanned surface)", scan, model, repeats);
+  report("same, model points in 5 mm strips (a sample written surface patch by patch)", scan, in_strips(model), repeats);
   report("reverse (scan points vs a surface over the model)", model, scan, repeats);
   std::printf("expected RMSE ≈ 0.05 mm (the scan noise σ); issue goal: total ≤ 300 ms on 2 threads\n");
   return 0;
