@@ -226,7 +226,13 @@ welding_job() {
       echo "program:   $key → $out_dir/$file"
     done
     [[ -s $out_dir/SEAMPATH.mod ]] || fail "no RAPID program was written"
-    grep -c "CONST robtarget" "$out_dir/SEAMPATH.mod" | sed 's/^/RAPID:     robtargets: /'
+    # The RAPID weld targets are the translated control points (work object = base frame).
+    local welds
+    welds="$(sed -n -E 's/.*CONST robtarget pWeld[0-9]+ := \[\[([^]]*)\].*/[\1]/p' "$out_dir/SEAMPATH.mod" | jq -s -c .)"
+    jq -e --argjson welds "$welds" '.result.control_points as $c | ($welds | length) == ($c | length) and
+        ([range($c | length) as $k | range(3) as $i | ($welds[$k][$i] - $c[$k].translated[$i]) | fabs] | max) < 1e-3' \
+      <<<"$job" >/dev/null || fail "the RAPID weld robtargets are not the translated control points: $welds"
+    echo "RAPID:     $(grep -c "CONST robtarget" "$out_dir/SEAMPATH.mod") robtargets; the $(jq length <<<"$welds") weld targets are the translated control points"
   else
     [[ "$(jq '.result.programs | length' <<<"$job")" == 0 ]] || fail "a flagged job must export nothing"
     echo "programs:  none (flagged)"

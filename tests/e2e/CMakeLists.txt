@@ -12,3 +12,14 @@ set_tests_properties(compose_config PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TI
 add_test(NAME launcher_e2e
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launcher_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(launcher_e2e PROPERTIES LABELS e2e TIMEOUT 120)
+
+# The web HMI in headless Chromium (issue 8).
+add_subdirectory(hmi)
+
+# The README's main command on this build's binaries (issue 7): the T-joint job proceeds with every
+# control point within 0.3 mm of the true seam and RAPID weld targets equal to them; the deformed
+# part is flagged and exports nothing.
+add_test(NAME sample_job_e2e
+         COMMAND ${PROJECT_SOURCE_DIR}/deploy/run-sample-job.sh --base-port 0 --build-dir ${PROJECT_BINARY_DIR} --no-build)
+set_tests_properties(sample_job_e2e PROPERTIES LABELS e2e TIMEOUT 300
+                     ENVIRONMENT "SEAMPATH_SAMPLE_OUT=${PROJECT_BINARY_DIR}/sample-job-output")
