@@ -17,7 +17,14 @@ PACKAGES=(
   libxml2-dev  # XSD validation of the export XML (tests/unit/export)
   # peers compared side by side in tests/bench (never linked into the services)
   libopen3d-dev
+  # the web HMI's browser tests (tests/e2e/hmi): Debian's Chromium, driven headless
+  chromium
 )
+# Node.js and npm bundle the web HMI (services/hmi). Debian's, unless a Node.js with npm is
+# there already: NodeSource's nodejs (which carries npm) conflicts with Debian's npm package.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  PACKAGES+=(nodejs npm)
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do
