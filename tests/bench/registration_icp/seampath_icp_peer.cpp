@@ -13,9 +13,7 @@ namespace {
 template <registration::IcpMethod method>
 IcpRun run(const IcpProblem& pb, int iterations, int threads) {
   const auto t0 = std::chrono::steady_clock::now();
-  registration::ScanSurfaceOptions so;
-  so.threads = unsigned(threads);
-  auto surface = registration::ScanSurface::from_cloud(*pb.target, so);
+  auto surface = registration::ScanSurface::from_cloud(*pb.target);  // the k-d tree build is single-threaded
   if (!surface) throw std::runtime_error("scan surface: " + surface.error().message);
   registration::IcpOptions o;
   o.method = method;
