@@ -20,3 +20,11 @@ add_test(NAME sample_job_e2e
          COMMAND ${PROJECT_SOURCE_DIR}/deploy/run-sample-job.sh --base-port 0 --build-dir ${PROJECT_BINARY_DIR} --no-build)
 set_tests_properties(sample_job_e2e PROPERTIES LABELS e2e TIMEOUT 300
                      ENVIRONMENT "SEAMPATH_SAMPLE_OUT=${PROJECT_BINARY_DIR}/sample-job-output")
+
+# The orchestrator's welding jobs on the five real services (deploy/launch.sh --auth): the
+# T-joint job and its RAPID program, the skewed part flagged, online mode, a registration and
+# an orchestrator crash mid-job, 50 jobs at once, an interrupted upload. Needs the service
+# binaries and tools/workpiece of this build tree (the default `all` target).
+add_test(NAME jobs_e2e
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/jobs_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(jobs_e2e PROPERTIES LABELS e2e TIMEOUT 600)

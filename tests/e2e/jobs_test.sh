@@ -1,0 +1,254 @@
+#!/usr/bin/env bash
+# End-to-end tests of the orchestrator's welding jobs (issue 7) on the five real services,
+# started by deploy/launch.sh --auth on ephemeral loopback ports.
+#   tests/e2e/jobs_test.sh BUILD_DIR
+# The demo T-joint of tools/workpiece, placed off its nominal pose, its stripe image simulated
+# by the scan service:
+#   1. the job succeeds, every translated control point within 0.3 mm of the true seam point,
+#      and the RAPID program's weld robtargets are those points;
+#   2. the skewed part is flagged and exports nothing;
+#   3. online mode (no CAD) produces a path on the scan;
+#   4. the registration service killed mid-job and restarted: the job finishes;
+#   5. the orchestrator killed with SIGKILL mid-job and restarted: every job finishes, none lost;
+#   6. 50 jobs submitted at once all finish;
+#   7. an upload interrupted half-way leaves no artifact.
+# Exit 0 pass, 1 fail; the services are stopped and the temporary directory removed.
+set -euo pipefail
+
+build_dir="$(cd "${1:?usage: jobs_test.sh BUILD_DIR}" && pwd)"
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+launch="$repo/deploy/launch.sh"
+work="$(mktemp -d "${TMPDIR:-/tmp}/seampath-jobs-test.XXXXXX")"
+run_dir="$work/run"
+started=0
+failures=0
+declare -a extra_pids=()  # services restarted by this test (launch.sh does not know them)
+
+pass() { echo "PASS: $*"; }
+fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+fatal() { echo "FAIL: $*" >&2; exit 1; }
+
+cleanup() {
+  local rc=$1 pid name
+  trap - EXIT INT TERM
+  for pid in "${extra_pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+  for pid in "${extra_pids[@]}"; do wait "$pid" 2>/dev/null || true; done
+  if ((started)); then "$launch" stop --run-dir "$run_dir" >/dev/null 2>&1 || true; fi
+  if ((rc != 0)); then
+    for name in orchestrator registration; do
+      for f in "$run_dir/$name.log" "$work/$name-restarted.log"; do
+        [[ -s $f ]] && { echo "--- last lines of $f ---" >&2; tail -n 15 "$f" >&2; }
+      done
+    done
+  fi
+  rm -rf "$work"
+  exit "$rc"
+}
+trap 'cleanup $?' EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
+
+# Hermetic: no SEAMPATH_* setting of the caller reaches the services.
+while IFS= read -r var; do unset "$var"; done < <(compgen -e | grep '^SEAMPATH_' || true)
+for tool in curl jq; do command -v $tool >/dev/null || fatal "$tool not found (deploy/install-deps.sh installs it)"; done
+workpiece="$build_dir/tools/workpiece/seampath-workpiece"
+[[ -x $workpiece ]] || fatal "missing $workpiece (build the default target first)"
+
+# Six attempts per step (7.75 s of backoff) leave the restart of test 4 time on a loaded machine;
+# launch.sh passes SEAMPATH_* settings through, and only the orchestrator knows this one.
+export SEAMPATH_STEP_ATTEMPTS=6
+env_file="$("$launch" start --build-dir "$build_dir" --run-dir "$run_dir" --base-port 0 --auth 2>"$work/launch.err")" ||
+  { cat "$work/launch.err" >&2; fatal "launch.sh start --auth failed"; }
+started=1
+set -a
+. "$env_file"
+set +a
+orch=$SEAMPATH_ORCHESTRATOR_URL
+auth=(-H "Authorization: Bearer $SEAMPATH_TOKEN")
+
+call() {  # call METHOD URL [JSON]: prints the body; fails unless 2xx
+  local out code
+  out="$(curl -sS -m 60 "${auth[@]}" -X "$1" -H 'Content-Type: application/json' ${3:+--data-binary "$3"} \
+    -w '\n%{http_code}' "$2")" || fatal "$1 $2: curl failed"
+  code="${out##*$'\n'}"
+  [[ $code == 2* ]] || fatal "$1 $2 answered $code: ${out%$'\n'*}"
+  printf '%s' "${out%$'\n'*}"
+}
+upload() {  # upload FILE MEDIA_TYPE: prints the artifact id
+  curl -fsS -m 60 "${auth[@]}" -X POST -H "Content-Type: $2" --data-binary "@$1" "$orch/v1/artifacts" | jq -r .id
+}
+submit() { call POST "$orch/v1/jobs" "$1" | jq -r .id; }
+state_of() { curl -sS -m 10 "${auth[@]}" "$orch/v1/jobs/$1" | jq -r '.state // "unreachable"' 2>/dev/null || echo unreachable; }
+wait_final() {  # wait_final ID [SECONDS]: prints the job once final (or as last seen)
+  local deadline=$((SECONDS + ${2:-120})) state
+  while ((SECONDS < deadline)); do
+    state="$(state_of "$1")"
+    [[ $state == succeeded || $state == flagged || $state == failed || $state == cancelled ]] && break
+    sleep 0.1
+  done
+  call GET "$orch/v1/jobs/$1"
+}
+# argv_of PID PORT: the process's command line into the array `argv`, with --port PORT (a
+# service started on --port 0 must come back on the port the others know).
+argv_of() {
+  local i
+  mapfile -d '' -t argv <"/proc/$1/cmdline"
+  for ((i = 0; i + 1 < ${#argv[@]}; i++)); do
+    if [[ ${argv[$i]} == --port ]]; then argv[$((i + 1))]=$2; fi
+  done
+}
+
+"$workpiece" tjoint "$work/tjoint.ply"
+"$workpiece" tjoint --web-skew-deg 2 "$work/tjoint-skewed.ply"
+"$workpiece" cell "$work/cell.json"
+"$workpiece" cell --deformed "$work/cell-deformed.json"
+cad_id="$(upload "$work/tjoint.ply" application/x-ply)"
+
+# job_request CELL_JSON REAL_PART_PLY [online]: simulates the scan of the real part where it
+# really lies and prints the job request (nominal CAD, seam picks, the scan).
+job_request() {
+  local cell real_id image
+  cell="$(cat "$1")"
+  real_id="$(upload "$2" application/x-ply)"
+  image="$(call POST "$SEAMPATH_SCAN_URL/v1/scans/simulate" "$(jq -c --arg mesh "$real_id" \
+    '{mesh: $mesh, units: "mm", mesh_pose: .true_pose, calibration, robot_pose, hand_eye,
+      options: {noise_sigma: 2, seed: 7}}' <<<"$cell")" | jq -r .image)"
+  jq -c --arg cad "$cad_id" --arg image "$image" --arg mode "${3:-cad}" \
+    '{path: {rays: .rays}, scans: [{image: $image, calibration, robot_pose, hand_eye}],
+      thresholds: {global_rmse_mm: 0.3, local_rmse_mm: 0.3}, export: {formats: ["rapid", "krl", "xml", "json"]}}
+     + (if $mode == "online" then {} else {cad: {artifact: $cad, units: "mm", pose: .nominal_pose}} end)' <<<"$cell"
+}
+truth="$(jq -c .true_seam_points "$work/cell.json")"
+request="$(job_request "$work/cell.json" "$work/tjoint.ply")"
+
+# 1. The T-joint job.
+job="$(wait_final "$(submit "$request")")"
+if [[ $(jq -r .state <<<"$job") == succeeded ]] &&
+  jq -e --argjson truth "$truth" '[.result.control_points | to_entries[] | .key as $k | .value.translated as $t |
+    ([range(3) | ($t[.] - $truth[$k][.]) | . * .] | add | sqrt)] | length == 3 and all(. < 0.3)' <<<"$job" >/dev/null; then
+  pass "T-joint job succeeded: $(jq -c --argjson truth "$truth" '[.result.control_points | to_entries[] | .key as $k |
+    .value.translated as $t | ([range(3) | ($t[.] - $truth[$k][.]) | . * .] | add | sqrt * 1000 | round / 1000)]' <<<"$job") mm from the true seam points"
+else
+  fail "T-joint job: $(jq -c '{state, error, result: (.result | {verdict, global_rmse_mm, local_rmse_mm, reasons})}' <<<"$job")"
+fi
+rapid_id="$(jq -r '.result.programs.rapid // empty' <<<"$job")"
+if [[ -n $rapid_id ]] && curl -fsS -m 30 "${auth[@]}" -o "$work/program.mod" "$orch/v1/artifacts/$rapid_id"; then
+  # CONST robtarget pWeld1:=[[x,y,z],[q1,q2,q3,q4],…]: the weld targets in the base frame (default work object).
+  robtargets="$(grep -oE 'pWeld[0-9]+ *:= *\[\[[^]]*\]' "$work/program.mod" | sed -E 's/.*\[\[([^]]*)\]/[\1]/' | jq -sc .)"
+  if jq -e --argjson r "$robtargets" '[.result.control_points[].translated] as $t | ($r | length) == ($t | length) and
+      ([range($t | length) as $k | range(3) as $i | ($r[$k][$i] - $t[$k][$i]) | fabs] | all(. < 1e-3))' <<<"$job" >/dev/null; then
+    pass "RAPID weld robtargets are the translated control points: $robtargets"
+  else
+    fail "RAPID robtargets $robtargets differ from $(jq -c '[.result.control_points[].translated]' <<<"$job")"
+  fi
+else
+  fail "no RAPID program to download"
+fi
+
+# 2. The skewed part is flagged and exports nothing.
+job="$(wait_final "$(submit "$(job_request "$work/cell-deformed.json" "$work/tjoint-skewed.ply")")")"
+if jq -e '.state == "flagged" and .result.verdict == "flagged" and (.result.programs | length) == 0 and
+    (.steps[] | select(.name == "export") | .state) == "skipped" and (.result.reasons | length) > 0' <<<"$job" >/dev/null; then
+  pass "skewed part flagged, nothing exported: $(jq -c '[.result.reasons[] | .message // .]' <<<"$job")"
+else
+  fail "skewed part: $(jq -c '{state, result}' <<<"$job")"
+fi
+
+# 3. Online mode: the picks land on the scanned mesh.
+job="$(wait_final "$(submit "$(job_request "$work/cell.json" "$work/tjoint.ply" online)")")"
+if jq -e '.state == "succeeded" and .result.mode == "online" and (.result.control_points | length) == 3 and
+    (.result.programs.rapid | type) == "string"' <<<"$job" >/dev/null; then
+  pass "online mode: a path on the scan, $(jq -c --argjson truth "$truth" '[.result.control_points | to_entries[] | .key as $k |
+    .value.translated as $t | ([range(3) | ($t[.] - $truth[$k][.]) | . * .] | add | sqrt * 100 | round / 100)]' <<<"$job") mm from the true seam points"
+else
+  fail "online mode: $(jq -c '{state, error, steps: [.steps[] | {name, state}]}' <<<"$job")"
+fi
+
+# 4. The registration service killed mid-job, restarted on its port while verify is retried.
+reg_pid="$(cat "$run_dir/registration.pid")"
+argv_of "$reg_pid" "${SEAMPATH_REGISTRATION_URL##*:}"
+id="$(submit "$request")"
+for _ in $(seq 1 200); do
+  [[ $(call GET "$orch/v1/jobs/$id" | jq -r '.steps[] | select(.name == "scan_0") | .state') != pending ]] && break
+  sleep 0.02
+done
+kill -KILL "$reg_pid"
+for _ in $(seq 1 400); do  # until verify has failed once against the dead port
+  [[ $(call GET "$orch/v1/jobs/$id" | jq -r '.steps[] | select(.name == "verify") | .attempt') -ge 2 ]] && break
+  sleep 0.02
+done
+"${argv[@]}" </dev/null >"$work/registration-restarted.out" 2>"$work/registration-restarted.log" &
+extra_pids+=($!)
+job="$(wait_final "$id")"
+if jq -e '.state == "succeeded" and ((.steps[] | select(.name == "verify") | .attempt) >= 2)' <<<"$job" >/dev/null; then
+  pass "registration killed mid-job and restarted: the job finished ($(jq -c '.steps[] | select(.name == "verify") | {attempt}' <<<"$job"))"
+else
+  fail "registration restart: $(jq -c '{state, error, verify: (.steps[] | select(.name == "verify"))}' <<<"$job")"
+fi
+
+# 5. The orchestrator killed with SIGKILL mid-job, restarted on its data: none lost.
+ids=()
+for _ in 1 2 3; do ids+=("$(submit "$request")"); done
+for _ in $(seq 1 200); do [[ $(state_of "${ids[0]}") == running ]] && break; sleep 0.02; done
+orch_pid="$(cat "$run_dir/orchestrator.pid")"
+argv_of "$orch_pid" "${orch##*:}"
+kill -KILL "$orch_pid"
+sleep 0.2
+"${argv[@]}" --job-workers 4 </dev/null >"$work/orchestrator-restarted.out" 2>"$work/orchestrator-restarted.log" &
+extra_pids+=($!)
+for _ in $(seq 1 100); do curl -fsS -m 2 "$orch/healthz" >/dev/null 2>&1 && break; sleep 0.1; done
+finished=0
+for id in "${ids[@]}"; do
+  [[ $(wait_final "$id" | jq -r .state) == succeeded ]] && finished=$((finished + 1))
+done
+if ((finished == ${#ids[@]})); then
+  pass "orchestrator SIGKILLed with ${#ids[@]} jobs in flight and restarted: all ${#ids[@]} succeeded"
+else
+  fail "after the orchestrator restart only $finished of ${#ids[@]} jobs succeeded"
+fi
+
+# 6. 50 jobs at once.
+mkdir -p "$work/many"
+curl_pids=()
+for i in $(seq 1 50); do
+  curl -sS -m 60 "${auth[@]}" -H 'Content-Type: application/json' --data-binary "$request" \
+    -o "$work/many/$i.json" -w '%{http_code}' "$orch/v1/jobs" >"$work/many/$i.code" &
+  curl_pids+=($!)
+done
+wait_all=0
+for pid in "${curl_pids[@]}"; do wait "$pid" || wait_all=1; done
+accepted=$(grep -lx 202 "$work"/many/*.code | wc -l)
+t0=$SECONDS
+done_count=0
+for f in "$work"/many/*.json; do
+  id="$(jq -r '.id // empty' "$f")"
+  [[ -n $id ]] && [[ $(wait_final "$id" 300 | jq -r .state) == succeeded ]] && done_count=$((done_count + 1))
+done
+if ((accepted == 50 && done_count == 50 && wait_all == 0)); then
+  pass "50 jobs submitted at once: all accepted and succeeded (the last within $((SECONDS - t0)) s)"
+else
+  fail "50 jobs: $accepted accepted, $done_count succeeded"
+fi
+
+# 7. An upload interrupted half-way leaves no artifact.
+head -c 200000 /dev/urandom >"$work/whole.bin"
+head -c 100000 "$work/whole.bin" >"$work/half.bin"
+port="${orch##*:}"
+{
+  exec 3<>"/dev/tcp/127.0.0.1/$port"
+  printf 'POST /v1/artifacts HTTP/1.1\r\nHost: x\r\nAuthorization: Bearer %s\r\nContent-Type: application/octet-stream\r\nContent-Length: 200000\r\n\r\n' \
+    "$SEAMPATH_TOKEN" >&3
+  cat "$work/half.bin" >&3
+  exec 3>&-
+} || true
+sleep 0.5
+missing=0
+for f in whole half; do
+  code="$(curl -sS -m 10 "${auth[@]}" -o /dev/null -w '%{http_code}' -I "$orch/v1/artifacts/sha256:$(sha256sum "$work/$f.bin" | cut -d' ' -f1)")"
+  [[ $code == 404 ]] && missing=$((missing + 1))
+done
+if ((missing == 2)); then pass "an upload cut off half-way left no artifact (neither the whole nor the half is stored)"
+else fail "an interrupted upload left an artifact behind"; fi
+
+((failures == 0)) || fatal "$failures check(s) failed"
+echo "jobs_test: all checks passed"
