@@ -9,6 +9,7 @@
 #include "seampath/orchestrator/job_runner.hpp"
 #include "seampath/orchestrator/job_store.hpp"
 #include "seampath/orchestrator_api/artifact_routes.hpp"
+#include "seampath/orchestrator_api/hmi_routes.hpp"
 #include "seampath/orchestrator_api/job_routes.hpp"
 #include "seampath/orchestrator_steps/http_step_executor.hpp"
 #include "seampath/service/service.hpp"
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
       ("step-attempts", po::value<int>()->default_value(4), "attempts per step on connection errors, timeouts and 5xx")
       ("retry-backoff-ms", po::value<unsigned>()->default_value(250), "first retry delay, doubled per attempt (max 5 s)")
       ("events-wait-ms", po::value<unsigned>()->default_value(15'000), "longest wait of GET /v1/jobs/{id}/events");
+    seampath::orchestrator_api::add_hmi_options(desc);  // --hmi-dir
   };
   spec.setup = [&](seampath::service::ServiceContext& ctx) {
     const auto& o = ctx.options;
@@ -71,6 +73,7 @@ int main(int argc, char** argv) {
     runner.emplace(*jobs, *engine, orch::RunnerConfig{o["job-workers"].as<unsigned>(), o["job-queue"].as<std::size_t>()});
 
     seampath::orchestrator_api::add_artifact_routes(ctx.router, *store);
+    seampath::orchestrator_api::add_hmi_routes(ctx.router, seampath::orchestrator_api::hmi_config(ctx.options));
     seampath::orchestrator_api::JobRoutesConfig routes;
     routes.events_wait = std::chrono::milliseconds(o["events-wait-ms"].as<unsigned>());
     seampath::orchestrator_api::add_job_routes(ctx.router, *store, *jobs, *runner, routes);

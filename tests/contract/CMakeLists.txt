@@ -24,3 +24,6 @@ seampath_test(contract_orchestrator_jobs LABEL contract
   SOURCES orchestrator_jobs_test.cpp orchestrator_jobs_faults_test.cpp
   DEPS seampath_contract_harness seampath_service)
 add_dependencies(contract_orchestrator_jobs seampath-orchestrator)
+seampath_test(contract_orchestrator_hmi LABEL contract SOURCES orchestrator_hmi_test.cpp
+  DEPS seampath_contract_harness seampath_artifacts)
+add_dependencies(contract_orchestrator_hmi seampath-orchestrator seampath-cad)
