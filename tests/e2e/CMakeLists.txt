@@ -13,6 +13,9 @@ add_test(NAME launcher_e2e
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launcher_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(launcher_e2e PROPERTIES LABELS e2e TIMEOUT 120)
 
+# The web HMI in headless Chromium (issue 8).
+add_subdirectory(hmi)
+
 # The README's main command on this build's binaries (issue 7): the T-joint job proceeds with every
 # control point within 0.3 mm of the true seam and RAPID weld targets equal to them; the deformed
 # part is flagged and exports nothing.

@@ -254,7 +254,8 @@ export class Viewer {
     }
     if (transform && this.cadMesh) {
       const reg = new THREE.Mesh(this.cadMesh.geometry.clone(), new THREE.MeshStandardMaterial({
-        color: 0xd0a060, transparent: true, opacity: residuals ? 0.25 : 0.5, flatShading: true, side: THREE.DoubleSide }));
+        color: 0xd0a060, transparent: true, opacity: residuals ? 0.2 : 0.35, depthWrite: false, flatShading: true,
+        side: THREE.DoubleSide }));  // no depth write: the scan shows through, no z-fighting stripes
       reg.matrixAutoUpdate = false;
       reg.matrix.copy(matrixFromRows(transform)).multiply(this.cadMesh.matrix);
       reg.userData.kind = 'registered-cad';
@@ -275,7 +276,7 @@ export class Viewer {
       pts.userData.kind = 'residuals';
       this.resultGroup.add(pts);
     }
-    const r = this.size * 0.015;
+    const r = this.size * 0.02;
     for (const cp of controlPoints ?? []) {
       this.resultGroup.add(this.marker('cad-point', cp.cad, COLOURS.cad, r));
       this.resultGroup.add(this.marker('translated-point', cp.translated, COLOURS.moved, r));

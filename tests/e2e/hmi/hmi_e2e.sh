@@ -61,6 +61,6 @@ set -a
 . "$env_file"
 set +a
 
-mkdir -p "$out_dir"
+rm -rf "$out_dir" && mkdir -p "$out_dir"  # only this run's screenshots
 HMI_NODE_MODULES="$node_modules" HMI_CHROMIUM="$chromium" HMI_OUT="$out_dir" HMI_WORK="$work" HMI_CELL="$cell" \
   node "$repo/tests/e2e/hmi/hmi_test.mjs" "$part"

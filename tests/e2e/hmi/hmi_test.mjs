@@ -185,6 +185,7 @@ async function submitAndWait(page, label) {
   await page.click('#submit-job');
   await page.waitForFunction(() => ['succeeded', 'flagged', 'failed', 'cancelled'].includes(
     document.getElementById('verdict').dataset.state) && window.seampathState.busy === 0, null, { timeout: 120_000 });
+  await page.locator('#rmse').scrollIntoViewIfNeeded();  // verdict and RMSE in the screenshot
   const id = await page.evaluate(() => window.seampathState.job.id);
   return api('GET', `/v1/jobs/${id}`);
 }
