@@ -30,6 +30,7 @@ class FakeService {
         std::lock_guard lock(mutex_);
         ++calls_[pattern];
         last_[pattern] = body;
+        last_request_id_[pattern] = req.request_id;
       }
       if (int ms = delay_ms.load()) std::this_thread::sleep_for(std::chrono::milliseconds(ms));
       if (fail_first.load() > 0) {
@@ -63,6 +64,10 @@ class FakeService {
     std::lock_guard lock(mutex_);
     return calls_[pattern];
   }
+  std::string last_request_id(const std::string& pattern) {
+    std::lock_guard lock(mutex_);
+    return last_request_id_[pattern];
+  }
   nlohmann::json last(const std::string& pattern) {
     std::lock_guard lock(mutex_);
     return last_[pattern];
@@ -82,6 +87,7 @@ class FakeService {
   std::mutex mutex_;
   std::map<std::string, int> calls_;
   std::map<std::string, nlohmann::json> last_;
+  std::map<std::string, std::string> last_request_id_;
 };
 
 inline std::string fake_id(char c) { return "sha256:" + std::string(64, c); }

@@ -69,6 +69,7 @@ TEST_F(OrchestratorJobs, JobRunsToSucceededWithTheResultOfDesignSection5) {
   const auto exported = cell_.exporter.last("/v1/programs");
   EXPECT_TRUE(matches_schema(exported.dump(), "export-programs-request.schema.json"));
   EXPECT_EQ(exported["settings"]["program"], "tee");
+  EXPECT_EQ(cell_.exporter.last_request_id("/v1/programs"), id + ".export");  // traceable in its log
   EXPECT_EQ(exported["formats"], request["export"]["formats"]);
   ASSERT_EQ(exported["path"].size(), 2u);
   EXPECT_EQ(exported["path"][0]["weld"]["position"], nlohmann::json({1.0, 0.0, 9.9}));
@@ -177,6 +178,13 @@ TEST_F(OrchestratorJobs, UnknownJobsAre404) {
   EXPECT_TRUE(is_problem(get("/v1/jobs/not-a-job-id"), 404));
   EXPECT_TRUE(is_problem(get("/v1/jobs/" + unknown + "/events"), 404));
   EXPECT_TRUE(is_problem(call(http::Method::post, "/v1/jobs/" + unknown + "/cancel"), 404));
+}
+
+TEST_F(OrchestratorJobs, OversizedJobBodyIs413) {
+  start();
+  const std::string body = "{\"label\": \"" + std::string(17u << 20, 'x') + "\"}";  // over the 16 MiB limit
+  EXPECT_TRUE(is_problem(call(http::Method::post, "/v1/jobs", body), 413));
+  EXPECT_EQ(nlohmann::json::parse(get("/v1/jobs").body)["jobs"].size(), 0u);
 }
 
 TEST_F(OrchestratorJobs, ListFiltersAndPages) {

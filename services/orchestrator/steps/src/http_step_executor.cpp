@@ -13,6 +13,7 @@ class HttpStepExecutor final : public orchestrator::StepExecutor {
       : cad_(std::move(cad)), scan_(std::move(scan)), registration_(std::move(registration)), exporter_(std::move(exporter)) {}
 
   StepOutcome run(std::string_view step, const orchestrator::StepContext& ctx) override {
+    set_call_request_id(ctx.job_id + "." + std::string(step));
     if (step == "load_mesh") return load_mesh(cad_, ctx);
     if (step == "load_scan_mesh") return load_scan_mesh(cad_, ctx);
     if (step == "path") return make_path(cad_, ctx);

@@ -6,11 +6,18 @@ namespace seampath::orchestrator_steps {
 
 using orchestrator::StepFailure;
 
+namespace {
+thread_local std::string call_request_id;
+}  // namespace
+
+void set_call_request_id(std::string id) { call_request_id = std::move(id); }
+
 orchestrator::StepOutcome call_json(const Service& service, std::string_view target, const nlohmann::json& body) {
   http::Headers headers;
   headers.set("content-type", "application/json");
   headers.set("accept", "application/json");
   if (!service.token.empty()) headers.set("authorization", "Bearer " + service.token);
+  if (!call_request_id.empty()) headers.set("x-request-id", call_request_id);
   auto res = service.client.request(http::Method::post, target,
                                     body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), headers);
   if (!res) {

@@ -21,6 +21,10 @@ struct Service {
 // is wrong and will stay wrong). A 2xx body that is not JSON is a non-retryable failure.
 orchestrator::StepOutcome call_json(const Service& service, std::string_view target, const nlohmann::json& body);
 
+// Sent as X-Request-Id with the calls of this thread's current step ("<job id>.<step>"), so
+// that the services' log lines of a job can be found by its id.
+void set_call_request_id(std::string id);
+
 // A step that cannot be built from the outputs so far (a bug or an unexpected response shape).
 orchestrator::StepFailure input_failure(std::string_view service, std::string message);
 
