@@ -61,7 +61,12 @@ CancelOutcome JobRunner::cancel(const std::string& id) {
     it->second->cancel();
     return CancelOutcome::requested;
   }
-  // Not on a worker: queued. Cancel it now; the worker that pops it finds it final.
+  // Not on a worker: queued, or finished since the state above was read (a worker writes the
+  // final state before it leaves running_). Read again under the lock, then cancel a queued
+  // job now; the worker that pops it finds it final.
+  auto job = store_.get(id);
+  if (!job || !*job) return CancelOutcome::store_error;
+  if (is_terminal((*job)->state)) return CancelOutcome::already_final;
   if (auto ok = store_.set_state(id, JobState::cancelled); !ok) return CancelOutcome::store_error;
   auto steps = store_.steps(id);
   if (steps) {
