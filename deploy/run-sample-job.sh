@@ -198,7 +198,11 @@ welding_job() {
     [[ $state == succeeded || $state == flagged || $state == failed || $state == cancelled ]] && break
     sleep 0.2
   done
-  echo "state:     $state after $((SECONDS - t0)) s; steps: $(jq -c '[.steps[] | "\(.name): \(.state)"]' <<<"$job")"
+  echo "state:     $state after $((SECONDS - t0)) s"
+  # Each step's wall time from its timestamps (ISO 8601 with milliseconds).
+  jq -r 'def t: (.[0:19] + "Z" | fromdateiso8601) + ((.[20:23] | tonumber) / 1000);
+    "steps:     " + ([.steps[] | "\(.name) \(.state)" + (if .started_at and .finished_at
+      then " \(((.finished_at | t) - (.started_at | t)) * 1000 | round) ms" else "" end)] | join(", "))' <<<"$job"
   [[ $state == succeeded || $state == flagged ]] || fail "job $job_id ended $state: $(jq -c .error <<<"$job")"
   jq -r --argjson truth "$(jq -c .true_seam_points <<<"$cell")" '.result |
     "verdict:   \(.verdict)",

@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Welding-job benchmark (issue 7): the sample T-joint job of deploy/run-sample-job.sh on the five
+# services of a build (deploy/launch.sh, loopback). (1) Wall time from POST /v1/jobs to the
+# verdict, one job at a time, each on a freshly simulated scan (another noise seed, so no scan
+# surface is reused from the cache), median of N, with the per-step split of the median job.
+# (2) Throughput: K jobs submitted at once (K new scans), jobs per minute until the last finishes.
+#   tests/bench/jobs_wall.sh [BUILD_DIR] [N] [K]
+set -euo pipefail
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="$(cd "${1:-$repo/build}" && pwd)"
+n=${2:-7}
+k=${3:-8}
+command -v jq >/dev/null || { echo "jq missing: run deploy/install-deps.sh" >&2; exit 1; }
+run_dir="$(mktemp -d)"
+cleanup() { "$repo/deploy/launch.sh" stop --run-dir "$run_dir" >/dev/null 2>&1 || true; rm -rf "$run_dir"; }
+trap cleanup EXIT
+env_file="$("$repo/deploy/launch.sh" start --build-dir "$build" --run-dir "$run_dir" --base-port 0 2>/dev/null)"
+set -a
+# shellcheck source=/dev/null
+. "$env_file"
+set +a
+orch="$SEAMPATH_ORCHESTRATOR_URL"
+post() { curl -fsS -m 60 -X POST -H 'Content-Type: application/json' --data-binary "$2" "$1"; }
+now_ms() { date +%s%3N; }
+
+"$build/tools/workpiece/seampath-workpiece" tjoint "$run_dir/tjoint.ply"
+"$build/tools/workpiece/seampath-workpiece" cell "$run_dir/cell.json"
+cell="$(cat "$run_dir/cell.json")"
+cad="$(curl -fsS -X POST -H 'Content-Type: application/x-ply' --data-binary "@$run_dir/tjoint.ply" "$orch/v1/artifacts" | jq -r .id)"
+request_for() {  # request_for SEED: a job request on a new simulated scan
+  local image
+  image="$(post "$SEAMPATH_SCAN_URL/v1/scans/simulate" "$(jq -c --arg mesh "$cad" --argjson seed "$1" \
+    '{mesh: $mesh, units: "mm", mesh_pose: .true_pose, calibration, robot_pose, hand_eye,
+      options: {noise_sigma: 2, seed: $seed}}' <<<"$cell")" | jq -r .image)"
+  jq -c --arg cad "$cad" --arg image "$image" \
+    '{cad: {artifact: $cad, units: "mm", pose: .nominal_pose}, path: {rays: .rays},
+      scans: [{image: $image, calibration, robot_pose, hand_eye}],
+      thresholds: {global_rmse_mm: 0.3, local_rmse_mm: 0.3}, export: {formats: ["rapid", "krl", "xml", "json"]}}' <<<"$cell"
+}
+wait_done() {  # wait_done ID: polls every 10 ms until a terminal state; prints the job
+  local job state
+  while :; do
+    job="$(curl -fsS -m 10 "$orch/v1/jobs/$1")"
+    state="$(jq -r .state <<<"$job")"
+    case $state in succeeded | flagged | failed | cancelled) printf '%s' "$job"; return ;; esac
+    sleep 0.01
+  done
+}
+steps_of() {
+  jq -r 'def t: (.[0:19] + "Z" | fromdateiso8601) + ((.[20:23] | tonumber) / 1000);
+    [.steps[] | select(.started_at and .finished_at) | "\(.name) \(((.finished_at | t) - (.started_at | t)) * 1000 | round)"] | join(", ")'
+}
+
+echo "machine: $(nproc) cores, $(awk '/model name/ {$1=$2=$3=""; print; exit}' /proc/cpuinfo | sed 's/^ *//'), load $(cut -d' ' -f1 /proc/loadavg)"
+# The first job loads the CAD mesh into the cad service's cache; it is reported apart.
+declare -a walls=() splits=()
+for i in $(seq 0 "$n"); do
+  request="$(request_for $((100 + i)))"
+  t0=$(now_ms)
+  id="$(post "$orch/v1/jobs" "$request" | jq -r .id)"
+  job="$(wait_done "$id")"
+  wall=$(($(now_ms) - t0))
+  [[ "$(jq -r .result.verdict <<<"$job")" == proceed ]] || { echo "job $id: $(jq -c '{state, error}' <<<"$job")" >&2; exit 1; }
+  if ((i == 0)); then
+    echo "first job (CAD not cached yet): $wall ms: $(steps_of <<<"$job") ms"
+  else
+    walls+=("$wall")
+    splits+=("$(steps_of <<<"$job")")
+  fi
+done
+median_index=$(printf '%s\n' "${walls[@]}" | cat -n | sort -k2 -n | awk -v m=$(((n + 1) / 2)) 'NR == m {print $1 - 1}')
+echo "submission → verdict, one job at a time, median of $n: ${walls[$median_index]} ms (all: ${walls[*]} ms)"
+echo "  steps of the median job: ${splits[$median_index]} ms"
+
+declare -a requests=() ids=()
+for i in $(seq 1 "$k"); do requests+=("$(request_for $((1000 + i)))"); done
+t0=$(now_ms)
+for r in "${requests[@]}"; do ids+=("$(post "$orch/v1/jobs" "$r" | jq -r .id)"); done
+for id in "${ids[@]}"; do wait_done "$id" >/dev/null; done
+total=$(($(now_ms) - t0))
+echo "$k jobs submitted at once: all done in $total ms: $(awk -v k="$k" -v t="$total" 'BEGIN {printf "%.0f", k * 60000 / t}') jobs/minute"
