@@ -155,10 +155,23 @@ TEST_F(Register, UnusableCloudsAre422sNamingTheArtifact) {
   EXPECT_TRUE(points_at(register_scan(request("cloud", store("not a cloud at all", "text/plain"))), 422, "/scan/cloud"));
   EXPECT_TRUE(points_at(register_scan(request("mesh", scan_)), 422, "/scan/mesh"));  // a cloud has no triangles
 
+  geom::PointCloud tiny = sample(plates(), 2.0, 1.0);
+  tiny.points.resize(5), tiny.normals.resize(5);
+  auto r = register_scan(request("cloud", store(geom::encode_ply(tiny))));
+  ASSERT_TRUE(points_at(r, 422, "/scan/cloud"));
+  EXPECT_EQ(nlohmann::json::parse(r.body)["type"], "urn:seampath:problem:too-few-points");
+
+  // Points with a NaN coordinate are dropped and counted, the rest registered.
+  geom::PointCloud holes = geom::transformed(sample(plates(), 1.5, 0.4), known_T());
+  for (std::size_t i = 0; i < holes.points.size(); i += 100) holes.points[i].x() = std::nan("");
+  r = register_scan(request("cloud", store(geom::encode_ply(holes))));
+  expect_recovers_known_T(r);
+  EXPECT_EQ(nlohmann::json::parse(r.body)["inputs"]["scan_dropped_non_finite"], (holes.points.size() + 99) / 100);
+
   // The CAD sample written in metres against a scan in mm: 1000× smaller, a likely unit error.
   geom::PointCloud metres = sample(plates(), 2.0, 1.0);
   for (auto& p : metres.points) p *= 1e-3;
-  auto r = register_scan({{"cad_sample", store(geom::encode_ply(metres))}, {"scan", {{"cloud", scan_}}}});
+  r = register_scan({{"cad_sample", store(geom::encode_ply(metres))}, {"scan", {{"cloud", scan_}}}});
   ASSERT_TRUE(points_at(r, 422, "/cad_sample"));
   EXPECT_EQ(nlohmann::json::parse(r.body)["type"], "urn:seampath:problem:unit-mismatch");
 }

@@ -53,7 +53,7 @@ tl::expected<ScanRead, http::Response> read_scan_surface(artifacts::ArtifactClie
     const auto build = Clock::now();
     auto surface = registration::ScanSurface::from_cloud(std::move(cloud->cloud));
     if (!surface) return tl::unexpected(problem_for(surface.error(), pointer));
-    return ScanRead{std::move(*surface), read_ms, ms_since(build)};
+    return ScanRead{std::move(*surface), cloud->dropped_non_finite, read_ms, ms_since(build)};
   }
   auto blob = fetch_artifact(artifacts, id, pointer);
   if (!blob) return tl::unexpected(blob.error());
@@ -69,7 +69,7 @@ tl::expected<ScanRead, http::Response> read_scan_surface(artifacts::ArtifactClie
   const auto build = Clock::now();
   auto surface = registration::ScanSurface::from_mesh(std::move(loaded->mesh));
   if (!surface) return tl::unexpected(problem_for(surface.error(), pointer));
-  return ScanRead{std::move(*surface), read_ms, ms_since(build)};
+  return ScanRead{std::move(*surface), 0, read_ms, ms_since(build)};
 }
 
 }  // namespace seampath::registration_api

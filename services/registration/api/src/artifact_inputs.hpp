@@ -40,6 +40,7 @@ tl::expected<CloudArtifact, http::Response> read_cloud_artifact(artifacts::Artif
 
 struct ScanRead {
   registration::ScanSurface surface;
+  std::size_t dropped_non_finite = 0;  // cloud points with a NaN/Inf coordinate, not in the surface
   double read_ms = 0;   // fetch + parse
   double build_ms = 0;  // ScanSurface (k-d tree; local planes are computed later, on first use)
 };

@@ -72,10 +72,11 @@ nlohmann::json encode_inputs(const RequestInputs& in) {
   return {{"cad_points", in.cad_sample.points.size()},
           {"cad_dropped_non_finite", in.cad_dropped_non_finite},
           {"cad_normals", in.cad_sample.has_normals()},
-          {"scan_points", in.scan.surface->cloud().points.size()},
-          {"scan_mesh", in.scan.surface->has_mesh()},
+          {"scan_points", in.scan.surface().cloud().points.size()},
+          {"scan_dropped_non_finite", in.scan.entry->dropped_non_finite},
+          {"scan_mesh", in.scan.surface().has_mesh()},
           {"scan_cached", in.scan.cached},
-          {"scan_spacing_mm", in.scan.surface->spacing_mm()}};
+          {"scan_spacing_mm", in.scan.surface().spacing_mm()}};
 }
 
 }  // namespace seampath::registration_api

@@ -14,7 +14,7 @@ http::Response RegistrationService::register_scan(const http::Request& req) {
   if (!body) return body.error();
   auto in = read_request_inputs(*body, artifacts_, surfaces_, limits_);
   if (!in) return in.error();
-  auto icp = registration::register_icp(in->cad_sample, *in->scan.surface, in->T_init, in->icp);
+  auto icp = registration::register_icp(in->cad_sample, in->scan.surface(), in->T_init, in->icp);
   if (!icp) return problem_for(icp.error(), in->scan_pointer);
   nlohmann::json out = encode_icp(*icp);
   out["inputs"] = encode_inputs(*in);

@@ -14,9 +14,9 @@ tl::expected<CachedSurface, http::Response> SurfaceCache::get(const artifacts::A
   // Two requests missing the same scan at once both build it; the cache keeps one of them.
   auto read = read_scan_surface(artifacts_, id, mesh, pointer, limits_);
   if (!read) return tl::unexpected(read.error());
-  auto surface = std::make_shared<const registration::ScanSurface>(std::move(read->surface));
-  cache_.put(key, surface, 1);
-  return CachedSurface{std::move(surface), false, read->read_ms, read->build_ms};
+  auto entry = std::make_shared<const ScanEntry>(ScanEntry{std::move(read->surface), read->dropped_non_finite});
+  cache_.put(key, entry, 1);
+  return CachedSurface{std::move(entry), false, read->read_ms, read->build_ms};
 }
 
 }  // namespace seampath::registration_api

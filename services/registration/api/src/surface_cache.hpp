@@ -12,10 +12,17 @@
 
 namespace seampath::registration_api {
 
+// What the cache keeps per scan: the surface, and what reading the scan dropped.
+struct ScanEntry {
+  registration::ScanSurface surface;
+  std::size_t dropped_non_finite = 0;
+};
+
 struct CachedSurface {
-  std::shared_ptr<const registration::ScanSurface> surface;
+  std::shared_ptr<const ScanEntry> entry;
   bool cached = false;  // came from the cache (read_ms, build_ms 0)
   double read_ms = 0, build_ms = 0;
+  const registration::ScanSurface& surface() const { return entry->surface; }
 };
 
 class SurfaceCache {
@@ -27,7 +34,7 @@ class SurfaceCache {
  private:
   artifacts::ArtifactClient& artifacts_;
   RegistrationLimits limits_;
-  artifacts::LruCache<std::string, registration::ScanSurface> cache_;
+  artifacts::LruCache<std::string, ScanEntry> cache_;
 };
 
 }  // namespace seampath::registration_api

@@ -53,7 +53,7 @@ http::Response RegistrationService::verify(const http::Request& req) {
   if (!in) return in.error();
   const registration::VerifyOptions options = verify_options(*body, in->icp);
 
-  auto result = registration::verify(in->cad_sample, *in->scan.surface, *control_points, in->T_init, options);
+  auto result = registration::verify(in->cad_sample, in->scan.surface(), *control_points, in->T_init, options);
   if (!result) return problem_for(result.error(), in->scan_pointer);
   nlohmann::json out = encode_verify(*result, options.residual_gate_mm > 0 ? options.residual_gate_mm
                                                                           : options.icp.max_correspondence_mm);
