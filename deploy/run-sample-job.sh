@@ -89,7 +89,9 @@ fi
 step "starting the services on 127.0.0.1 (deploy/launch.sh)"
 run_dir="$(mktemp -d "${TMPDIR:-/tmp}/seampath-sample.XXXXXX")"
 started=1  # from here on, an interruption stops whatever was started
-if ! env_file="$(deploy/launch.sh start --build-dir "$build_dir" --run-dir "$run_dir" --base-port "$base_port")"; then
+# --auth: the orchestrator requires bearer tokens on /v1 (an operator and a viewer token are
+# generated into the run dir), as a shop-floor deployment would.
+if ! env_file="$(deploy/launch.sh start --build-dir "$build_dir" --run-dir "$run_dir" --base-port "$base_port" --auth)"; then
   started=0  # launch.sh has already stopped the services it started
   fail "the services did not start (error above)"
 fi
@@ -117,11 +119,11 @@ json_field() {
 
 step "sample job: artifact round trip of $(basename "$sample")"
 orch="$SEAMPATH_ORCHESTRATOR_URL"
-# With SEAMPATH_TOKENS set the services require a bearer token on /v1: use the first one.
-auth=()
-if [[ -n ${SEAMPATH_TOKENS:-} ]]; then
-  auth=(-H "Authorization: Bearer ${SEAMPATH_TOKENS%%,*}")
-fi
+# The operator token that launch.sh --auth generated; without it /v1 answers 401.
+auth=(-H "Authorization: Bearer ${SEAMPATH_TOKEN:?launch.sh --auth wrote no token}")
+code="$(curl -sS -m 10 -o /dev/null -w '%{http_code}' "$orch/v1/jobs")"
+[[ $code == 401 ]] || fail "GET /v1/jobs without a token answered $code, expected 401"
+echo "tokens:    /v1 without a token → 401; the operator token is used from here on"
 size="$(wc -c <"$sample" | tr -d ' ')"
 expected_id="sha256:$(sha256sum "$sample" | cut -d' ' -f1)"
 response="$(curl -sS -m 30 "${auth[@]}" -X POST -H "Content-Type: $sample_type" --data-binary "@$sample" \
@@ -245,6 +247,15 @@ welding_job() {
 
 step "sample job: welding job on the sample T-joint, off its nominal pose by 1° and 2.5 mm"
 welding_job "T-joint" "$run_dir/tjoint.ply" "$run_dir/cell.json" proceed
+
+# A viewer (the HMI on a shop-floor screen) reads jobs but cannot submit one.
+viewer=(-H "Authorization: Bearer ${SEAMPATH_VIEWER_TOKEN:?}")
+code="$(curl -sS -m 10 "${viewer[@]}" -o /dev/null -w '%{http_code}' "$orch/v1/jobs")"
+[[ $code == 200 ]] || fail "a viewer listing jobs got $code, expected 200"
+code="$(curl -sS -m 10 "${viewer[@]}" -o /dev/null -w '%{http_code}' -X POST -H 'Content-Type: application/json' \
+  --data-binary '{}' "$orch/v1/jobs")"
+[[ $code == 403 ]] || fail "a viewer submitting a job got $code, expected 403"
+echo "viewer:    lists jobs (200), may not submit one (403)"
 
 step "sample job: the same job on a deformed part (web skewed 2° on the flange)"
 welding_job "deformed T-joint" "$run_dir/tjoint-skewed.ply" "$run_dir/cell-deformed.json" flagged
