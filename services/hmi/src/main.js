@@ -58,7 +58,12 @@ $('sign-in-form').addEventListener('submit', async (e) => {
     $('sign-in-error').textContent = err.message;
   }
 });
-$('sign-out').addEventListener('click', () => { session.signOut(); showSignIn(); });
+$('sign-out').addEventListener('click', () => {
+  session.signOut();
+  $('who').textContent = '';
+  $('sign-out').hidden = true;
+  showSignIn();
+});
 
 async function start() {
   if (!session.signedIn) session.signIn('');  // try the open API first
@@ -112,8 +117,18 @@ async function loadCad(file) {
   say(`${file.name} loaded. Click on the part to add control points.${note}`, note ? 'error' : 'ok');
 }
 
-$('cad-file').addEventListener('change', (e) => { const f = e.target.files[0]; if (f) act(() => loadCad(f)); });
-$('cad-units').addEventListener('change', () => { const f = $('cad-file').files[0]; if (f) act(() => loadCad(f)); });
+// The picker is emptied after each choice, so choosing the same file again (after an error, or
+// with another placement) loads it again; a change of units reloads the last file.
+function chooseCad(f) {
+  state.cadFile = f;
+  act(() => loadCad(f));
+}
+$('cad-file').addEventListener('change', (e) => {
+  const f = e.target.files[0];
+  e.target.value = '';
+  if (f) chooseCad(f);
+});
+$('cad-units').addEventListener('change', () => { if (state.cadFile) chooseCad(state.cadFile); });
 const view = $('view');
 view.addEventListener('dragover', (e) => { e.preventDefault(); view.classList.add('drag'); });
 view.addEventListener('dragleave', () => view.classList.remove('drag'));
@@ -121,7 +136,7 @@ view.addEventListener('drop', (e) => {
   e.preventDefault();
   view.classList.remove('drag');
   const f = e.dataTransfer.files[0];
-  if (f) act(() => loadCad(f));
+  if (f) chooseCad(f);
 });
 document.querySelectorAll('#view-buttons button').forEach((b) => b.addEventListener('click', () => {
   if (b.dataset.view !== 'scanner') return viewer.view(b.dataset.view);

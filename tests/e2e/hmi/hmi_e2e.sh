@@ -53,8 +53,11 @@ if [[ $part == job ]]; then
   "$workpiece" tjoint --web-tilt-deg 3 "$work/tjoint-deformed.ply"
 fi
 
+# The job part runs with tokens (an operator and a viewer): sign-in, roles and Bearer headers.
+auth=()
+[[ $part == job ]] && auth=(--auth)
 started=1
-env_file="$("$repo/deploy/launch.sh" start --build-dir "$build_dir" --run-dir "$run_dir" --base-port 0)" ||
+env_file="$("$repo/deploy/launch.sh" start --build-dir "$build_dir" --run-dir "$run_dir" --base-port 0 "${auth[@]}")" ||
   { started=0; echo "FAIL: launch.sh start failed"; exit 1; }
 set -a
 # shellcheck source=/dev/null

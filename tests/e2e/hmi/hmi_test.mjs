@@ -40,10 +40,14 @@ const nominal = cell?.nominal_pose ??
 // The +y seam of the T-joint (tools/workpiece/tjoint.hpp): y = web_thickness/2, z = flange_thickness.
 const seam = [40, 100, 160].map((x) => place(nominal, [x, 5, 10]));
 
+// With launch.sh --auth (the job part): the operator and viewer tokens of its env file.
+const TOKEN = process.env.SEAMPATH_TOKEN ?? '', VIEWER_TOKEN = process.env.SEAMPATH_VIEWER_TOKEN ?? '';
+const auth = (base) => (TOKEN && base === ORCH ? { Authorization: `Bearer ${TOKEN}` } : {});
+
 async function api(method, target, body, base = ORCH) {
   const res = await fetch(base + target, {
     method, body: body === undefined ? undefined : JSON.stringify(body),
-    headers: body === undefined ? {} : { 'Content-Type': 'application/json' },
+    headers: { ...auth(base), ...(body === undefined ? {} : { 'Content-Type': 'application/json' }) },
   });
   const text = await res.text();
   if (!res.ok) throw new Error(`${method} ${target}: ${res.status} ${text}`);
@@ -77,9 +81,33 @@ try {
   page.on('console', (m) => { if (m.type() === 'error') console.log(`browser console: ${m.text()}`); });
 
   await page.goto(`${ORCH}/`);
-  await page.waitForFunction(() => document.getElementById('who').textContent.length > 0);
-  assert.match(await page.textContent('#who'), /open server/);
-  pass('the HMI is served at / and signs in to the open local API');
+  if (!TOKEN) {
+    await page.waitForFunction(() => document.getElementById('who').textContent.length > 0);
+    assert.match(await page.textContent('#who'), /open server/);
+    pass('the HMI is served at / and signs in to the open local API');
+  } else {
+    // A wrong token is refused; a viewer may sign in but not upload; the operator may.
+    const signIn = async (token) => {
+      await page.waitForSelector('#sign-in[open]');
+      await page.fill('#token', token);
+      await page.click('#sign-in-button');
+    };
+    await signIn('not-a-token');
+    await page.waitForFunction(() => document.getElementById('sign-in-error').textContent.includes('not accepted'));
+    await signIn(VIEWER_TOKEN);
+    await page.waitForFunction(() => !document.getElementById('sign-in').open &&
+      document.getElementById('who').textContent.includes('signed in'));
+    await page.setInputFiles('#cad-file', path.join(WORK, 'tjoint.ply'));
+    await idle(page, () => window.seampathState.busy === 0 && document.getElementById('message').classList.contains('error'));
+    assert.match(await page.textContent('#message'), /may only look/);
+    await screenshot(page, 'viewer-token-refused');
+    await page.click('#sign-out');
+    await signIn(TOKEN);
+    await page.waitForFunction(() => !document.getElementById('sign-in').open &&
+      document.getElementById('who').textContent.includes('signed in'));
+    assert.equal(await page.evaluate(() => sessionStorage.getItem('seampath.token')), TOKEN);
+    pass('sign-in: a wrong token refused, the viewer token may not upload (said in words), the operator token kept in sessionStorage');
+  }
 
   // 1. Load the CAD: upload → proxy load → drawn from the stored bytes.
   await page.fill('#cad-pose', JSON.stringify(nominal));
@@ -160,13 +188,13 @@ try {
 // --- the job part --------------------------------------------------------------------------
 async function simulateScan(plyFile, name) {
   const bytes = fs.readFileSync(plyFile);
-  const up = await fetch(`${ORCH}/v1/artifacts`, { method: 'POST', body: bytes, headers: { 'Content-Type': 'application/ply' } });
+  const up = await fetch(`${ORCH}/v1/artifacts`, { method: 'POST', body: bytes, headers: { ...auth(ORCH), 'Content-Type': 'application/ply' } });
   const mesh = (await up.json()).id;
   const sim = await api('POST', '/v1/scans/simulate', {
     mesh, units: 'mm', mesh_pose: cell.true_pose, calibration: cell.calibration, robot_pose: cell.robot_pose,
     hand_eye: cell.hand_eye, options: { noise_sigma: 2 },
   }, SCAN);
-  const png = Buffer.from(await (await fetch(`${ORCH}/v1/artifacts/${sim.image}`)).arrayBuffer());
+  const png = Buffer.from(await (await fetch(`${ORCH}/v1/artifacts/${sim.image}`, { headers: auth(ORCH) })).arrayBuffer());
   fs.writeFileSync(path.join(WORK, `${name}.png`), png);
   fs.writeFileSync(path.join(WORK, `${name}.json`),
     JSON.stringify({ calibration: cell.calibration, robot_pose: cell.robot_pose, hand_eye: cell.hand_eye }));
@@ -191,7 +219,7 @@ async function submitAndWait(page, label) {
 }
 
 async function runJobs(page, checkPath) {
-  const jobsApi = await fetch(`${ORCH}/v1/jobs?limit=1`);
+  const jobsApi = await fetch(`${ORCH}/v1/jobs?limit=1`, { headers: auth(ORCH) });
   if (jobsApi.status === 404) {
     throw new Skip('the orchestrator has no jobs API yet (issue 7)');
   }
