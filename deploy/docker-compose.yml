@@ -8,6 +8,14 @@
 # the orchestrator's artifact API. With no tokens configured the API is open, so publish 8080
 # beyond the local host only with tokens set.
 #
+# Tokens (DESIGN.md §5, issue 7): put a tokens file (lines `token role`, roles operator and
+# viewer) beside this file as `tokens`, and start with
+#   SEAMPATH_TOKENS_FILE=/run/secrets/tokens SEAMPATH_ARTIFACTS_TOKEN=<an operator token> \
+#     docker-compose -f deploy/docker-compose.yml -f deploy/docker-compose.tokens.yml up -d
+# docker-compose.tokens.yml mounts the file as a secret into the orchestrator; the compute
+# services then send SEAMPATH_ARTIFACTS_TOKEN to the orchestrator's artifact API. Unset, both
+# are empty and the API stays open.
+#
 # File format 3.8 (docker-compose 1.29 and Compose v2). 3.x has no `depends_on` health
 # conditions: the orchestrator starts after the compute services, not after they are healthy.
 
@@ -19,6 +27,8 @@ x-build: &build
 
 x-service: &service
   image: seampath:latest
+  environment:
+    SEAMPATH_ARTIFACTS_TOKEN: ${SEAMPATH_ARTIFACTS_TOKEN:-}
   build: *build
   init: true              # tini as PID 1: forwards SIGTERM, reaps children
   restart: unless-stopped
@@ -55,6 +65,8 @@ services:
       - http://registration:8083
       - --export-url
       - http://export:8084
+    environment:
+      SEAMPATH_TOKENS_FILE: ${SEAMPATH_TOKENS_FILE:-}
     ports:
       - "8080:8080"
     volumes:
