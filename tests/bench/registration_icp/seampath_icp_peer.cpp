@@ -1,7 +1,12 @@
 // seampath's own ICP (services/registration/core) behind the peers' interface: the scan surface
-// (k-d tree + local planes) is built inside the timed call, as PCL and Open3D build their trees.
+// (k-d tree + local planes) is built inside the timed call, as PCL and Open3D build their trees;
+// the copy of the scan it takes by value is made before the clock starts, as the peers convert
+// the clouds to their own types before it.
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
+#include <utility>
 
 #include "icp_peers.hpp"
 #include "seampath/registration/icp.hpp"
@@ -12,9 +17,11 @@ namespace {
 
 template <registration::IcpMethod method>
 IcpRun run(const IcpProblem& pb, int iterations, int threads) {
+  geom::PointCloud scan = *pb.target;
   const auto t0 = std::chrono::steady_clock::now();
-  auto surface = registration::ScanSurface::from_cloud(*pb.target);  // the k-d tree build is single-threaded
+  auto surface = registration::ScanSurface::from_cloud(std::move(scan));
   if (!surface) throw std::runtime_error("scan surface: " + surface.error().message);
+  const auto t1 = std::chrono::steady_clock::now();
   registration::IcpOptions o;
   o.method = method;
   o.max_iterations = iterations;
@@ -25,6 +32,10 @@ IcpRun run(const IcpProblem& pb, int iterations, int threads) {
   if (!result) throw std::runtime_error("icp: " + result.error().message);
   IcpRun r;
   r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (std::getenv("SEAMPATH_BENCH_VERBOSE"))
+    std::fprintf(stderr, "  seampath %d it, %d threads: total %.1f ms = surface %.1f + setup %.1f + correspondences %.1f + solve %.1f\n",
+                 iterations, threads, r.ms, std::chrono::duration<double, std::milli>(t1 - t0).count(), result->timing.setup_ms,
+                 result->timing.correspondences_ms, result->timing.solve_ms);
   r.T = result->T_scan_cad;
   r.iterations = result->iterations;
   return r;

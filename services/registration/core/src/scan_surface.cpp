@@ -39,8 +39,14 @@ void build_tree(ScanSurface::Impl& s) {
 void prepare_planes(ScanSurface::Impl& s, const ScanSurfaceOptions& o) {
   const std::size_t n = s.cloud.points.size();
   s.plane_k = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(o.plane_neighbours, 3)), 3, n);
-  s.planes.resize(n);
-  s.state = std::make_unique<std::atomic<std::uint8_t>[]>(n);  // value-initialised: 0
+  auto* planes = static_cast<ScanSurface::Impl::Plane*>(std::malloc(n * sizeof(ScanSurface::Impl::Plane)));
+  auto* state = static_cast<std::atomic<std::uint8_t>*>(std::calloc(n, 1));  // all 0
+  if (!planes || !state) {
+    std::free(planes), std::free(state);
+    throw std::bad_alloc();
+  }
+  s.planes.reset(planes);
+  s.state.reset(state);
   const std::size_t stride = std::max<std::size_t>(1, n / kSpacingSamples);
   std::vector<double> kth;
   std::vector<std::size_t> idx(s.plane_k);
@@ -141,21 +147,42 @@ SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm) const {
   // away (taking the least distance of k planes of one face would bias the RMSE low).
   std::size_t idx[kMaxCandidates];
   double d2[kMaxCandidates];
-  const std::size_t found = s.knn(p, s.candidates, idx, d2);
+  double best = std::numeric_limits<double>::infinity();
+  // Candidates farther than this cannot pass the gate and lateral tests below (|h| ≤ gate and
+  // lateral ≤ max_lateral put the scan point within gate + max_lateral, up to the offset of its
+  // plane's centre along the normal, covered by one spacing): the search stops there.
+  const double reach = gate_mm + s.max_lateral + s.spacing;
+  auto offer = [&](std::size_t i, const ScanSurface::Impl::Plane& pl) {
+    const double h = (p - pl.centre).dot(pl.normal);
+    const Vec3 to_point = p - s.cloud.points[i];
+    const double lateral = (to_point - to_point.dot(pl.normal) * pl.normal).norm();
+    if (std::abs(h) > gate_mm || lateral > s.max_lateral || std::abs(h) >= best) return;
+    best = std::abs(h);
+    m = SurfaceMatch{true, p - h * pl.normal, pl.normal, std::abs(h), i};
+  };
+  const std::size_t found = s.knn_within(p, s.candidates, reach, idx, d2);
   if (found == 0 || std::sqrt(d2[0]) > gate_mm + s.max_lateral) return m;
   const ScanSurface::Impl::Plane first = s.plane(idx[0]);
-  double best = std::numeric_limits<double>::infinity();
+  // Fast path (scan with normals): when the nearest point's k-neighbourhood holds one surface
+  // only and every other candidate lies inside it (closer to the nearest point than its k-th
+  // neighbour), no candidate can be on another surface: the loop below would skip them all.
+  // Same result with one plane instead of c (the others' planes need not even be computed).
+  if (first.flat) {
+    bool inside = true;
+    const Vec3& q0 = s.cloud.points[idx[0]];
+    const double r2 = static_cast<double>(first.reach) * static_cast<double>(first.reach);
+    for (std::size_t j = 1; j < found && inside; ++j) inside = (s.cloud.points[idx[j]] - q0).squaredNorm() < r2;
+    if (inside) {
+      offer(idx[0], first);
+      return m;
+    }
+  }
   for (std::size_t j = 0; j < found; ++j) {
     const std::size_t i = idx[j];
     const ScanSurface::Impl::Plane pl = j == 0 ? first : s.plane(i);
     if (!pl.ok) continue;
     if (j > 0 && first.ok && std::abs(pl.normal.dot(first.normal)) > kSameSurfaceCos) continue;
-    const double h = (p - pl.centre).dot(pl.normal);
-    const Vec3 to_point = p - s.cloud.points[i];
-    const double lateral = (to_point - to_point.dot(pl.normal) * pl.normal).norm();
-    if (std::abs(h) > gate_mm || lateral > s.max_lateral || std::abs(h) >= best) continue;
-    best = std::abs(h);
-    m = SurfaceMatch{true, p - h * pl.normal, pl.normal, std::abs(h), i};
+    offer(i, pl);
   }
   if (m.found || first.ok) return m;
   // Only line-like neighbourhoods (one stripe): the nearest point itself.
@@ -164,12 +191,36 @@ SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm) const {
 }
 
 ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i) const {
+  Plane pl;
+  std::size_t idx[kMaxPlaneK];
+  double d2[kMaxPlaneK];
+  if (cloud.has_normals()) {
+    // The scan's own normals win where it has them (an organised or stripe scan's come from its
+    // image grid): the plane is the centroid of the k nearest and the point's normal; no PCA.
+    const std::size_t found = knn(cloud.points[i], plane_k, idx, d2);
+    const Vec3& n = cloud.normals[i];
+    pl.centre = Vec3::Zero();
+    bool flat = found == plane_k;
+    for (std::size_t j = 0; j < found; ++j) {
+      pl.centre += cloud.points[idx[j]];
+      flat = flat && std::abs(cloud.normals[idx[j]].dot(n)) > kSameSurfaceCos;
+    }
+    pl.centre /= static_cast<double>(found);
+    pl.normal = n;
+    pl.ok = true;
+    if (flat) {
+      // Float tree: a point not found may be a rounding closer than the farthest found; a 1 %
+      // margin on the reach covers it.
+      double reach2 = 0;
+      for (std::size_t j = 0; j < found; ++j) reach2 = std::max(reach2, d2[j]);
+      pl.reach = static_cast<float>(0.99 * std::sqrt(reach2));
+      pl.flat = pl.reach > 0;
+    }
+    return pl;
+  }
   // On a stripe scan the k nearest points may all lie on one stripe (a line): widen the
   // neighbourhood (4k, at most 64) so that it reaches the neighbouring stripes.
-  Plane pl;
   for (const std::size_t k : {plane_k, std::min<std::size_t>(4 * plane_k, kMaxPlaneK)}) {
-    std::size_t idx[kMaxPlaneK];
-    double d2[kMaxPlaneK];
     const std::size_t found = knn(cloud.points[i], std::min(k, kMaxPlaneK), idx, d2);
     pl.centre = Vec3::Zero();
     for (std::size_t j = 0; j < found; ++j) pl.centre += cloud.points[idx[j]];
@@ -181,9 +232,7 @@ ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i) const {
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);  // ascending
     pl.ok = eig.eigenvalues()(1) > kLineRatio * eig.eigenvalues()(2);
-    // The scan's own normals win where it has them (a stripe scan's come from its image grid).
-    pl.normal = cloud.has_normals() ? cloud.normals[i] : Vec3(eig.eigenvectors().col(0).normalized());
-    if (cloud.has_normals()) pl.ok = true;
+    pl.normal = Vec3(eig.eigenvectors().col(0).normalized());
     if (pl.ok || found < k) break;
   }
   return pl;

@@ -3,6 +3,10 @@
 // surface_line.cpp.
 #include <atomic>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <type_traits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -29,6 +33,38 @@ struct PointsAdaptor {
     return false;
   }
 };
+// nanoflann's KNNResultSet with a search radius: the tree walk prunes every node farther than
+// max(radius, current k-th), so a query far from the scan (outside the gate: a part of the
+// sample the scan does not cover) costs a few nodes instead of a walk to the distant nearest.
+class BoundedKnn {
+ public:
+  using DistanceType = float;
+  using IndexType = std::size_t;
+  using CountType = std::size_t;
+  BoundedKnn(std::size_t capacity, float radius2, std::size_t* indices, float* dists)
+      : indices_(indices), dists_(dists), capacity_(capacity) {
+    dists_[capacity_ - 1] = radius2;
+  }
+  [[nodiscard]] std::size_t size() const { return count_; }
+  [[nodiscard]] bool full() const { return count_ == capacity_; }
+  bool addPoint(float dist, std::size_t index) {
+    std::size_t i = count_;
+    for (; i > 0 && dists_[i - 1] > dist; --i) {
+      if (i < capacity_) dists_[i] = dists_[i - 1], indices_[i] = indices_[i - 1];
+    }
+    if (i < capacity_) dists_[i] = dist, indices_[i] = index;
+    if (count_ < capacity_) ++count_;
+    return true;
+  }
+  [[nodiscard]] float worstDist() const { return dists_[capacity_ - 1]; }
+
+ private:
+  std::size_t* indices_;
+  float* dists_;
+  std::size_t capacity_;
+  std::size_t count_ = 0;
+};
+
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointsAdaptor>,
                                                    PointsAdaptor, 3, std::size_t>;
 
@@ -59,6 +95,20 @@ struct ScanSurface::Impl {
     for (std::size_t j = 0; j < n; ++j) d2[j] = (cloud.points[idx[j]] - p).squaredNorm();
     return n;
   }
+  // The same, only points within radius of p (fewer, or none, when the scan is farther).
+  std::size_t knn_within(const geom::Vec3& p, std::size_t k, double radius, std::size_t* idx, double* d2) const {
+    const Eigen::Vector3f q = (p - origin).cast<float>();
+    float fd2[kMaxK];
+    k = std::min(k, kMaxK);
+    // Float rounding of the coordinates: pad the radius so that no point the double test would
+    // accept is pruned.
+    const float r = static_cast<float>(radius * (1 + 1e-5) + 1e-3);
+    detail::BoundedKnn result(k, r * r, idx, fd2);
+    tree->findNeighbors(result, q.data(), nanoflann::SearchParams());
+    const std::size_t n = result.size();
+    for (std::size_t j = 0; j < n; ++j) d2[j] = (cloud.points[idx[j]] - p).squaredNorm();
+    return n;
+  }
   // Indices of the points within r of p (unsorted, appended to out).
   void within(const geom::Vec3& p, double r, std::vector<std::pair<std::size_t, float>>& out) const {
     const Eigen::Vector3f q = (p - origin).cast<float>();
@@ -69,6 +119,11 @@ struct ScanSurface::Impl {
     geom::Vec3 centre = geom::Vec3::Zero();
     geom::Vec3 normal = geom::Vec3::UnitZ();
     bool ok = false;  // false: the neighbourhood lies on a line (one stripe), the plane is meaningless
+    // Scan with normals only: every one of the k neighbours' normals is within ~10° of this
+    // point's (no other surface among them); reach: a little less than the k-th neighbour's
+    // distance, so any scan point closer than it is one of the k (see ScanSurface::closest).
+    bool flat = false;
+    float reach = 0;
   };
   // Computed on first use and cached: a query touches only the scan points near the CAD sample,
   // so a 1M-point scan does not pay for a million PCAs up front. Race-free: the thread that
@@ -78,14 +133,21 @@ struct ScanSurface::Impl {
     const Plane p = compute_plane(i);
     std::uint8_t expected = 0;
     if (state[i].compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) {
-      planes[i] = p;
+      std::memcpy(static_cast<void*>(&planes[i]), &p, sizeof(Plane));
       state[i].store(2, std::memory_order_release);
     }
     return p;
   }
   [[nodiscard]] Plane compute_plane(std::size_t i) const;
-  mutable std::vector<Plane> planes;
-  mutable std::unique_ptr<std::atomic<std::uint8_t>[]> state;
+  // Raw, uninitialised storage (calloc / malloc): the pages of a big scan's planes and states are
+  // faulted in only where a query touches them, not all at build (page faults dominated the
+  // build of a 160k-point scan under this VM). A slot is written once, before its state is 2.
+  struct FreeDeleter {
+    void operator()(void* p) const { std::free(p); }
+  };
+  static_assert(sizeof(std::atomic<std::uint8_t>) == 1 && std::atomic<std::uint8_t>::is_always_lock_free);
+  std::unique_ptr<Plane[], FreeDeleter> planes;
+  std::unique_ptr<std::atomic<std::uint8_t>[], FreeDeleter> state;  // zero pages from calloc
   std::size_t plane_k = 10;
   geom::Aabb bounds;
   double spacing = 0;
