@@ -8,6 +8,7 @@
 // other builds the minimum is the least disturbed figure. "cpu ms" is the process CPU time of
 // that run (all threads), steadier than wall time under load.
 //   bench_registration_icp [--quick] [--data DIR] [--repeat N] [--only SUBSTRING] [--scene bunny|tee]
+//                          [--threads 1|2] [--budgets 1,5,10]
 #include <algorithm>
 #include <ctime>
 #include <cstdio>
@@ -34,6 +35,8 @@ namespace {
 struct Target {
   double deg, mm;
 };
+
+int only_threads = 0;  // --threads N: only that count
 
 double cpu_ms() { return 1000.0 * double(std::clock()) / CLOCKS_PER_SEC; }
 
@@ -65,6 +68,7 @@ void run_scene(const IcpScene& scene, const std::vector<IcpPeer>& peers, const s
   for (const IcpPeer& peer : peers) {
     for (int threads : {1, 2}) {
       if (threads == 2 && !peer.multithreaded) continue;
+      if (only_threads > 0 && threads != only_threads) continue;
       std::vector<IcpRun> runs;
       std::vector<double> cpus;
       int reached = -1;
@@ -75,7 +79,8 @@ void run_scene(const IcpScene& scene, const std::vector<IcpPeer>& peers, const s
         const PoseError e = pose_error(scene, runs.back().T);
         if (reached < 0 && e.deg <= target.deg && e.mm <= target.mm) reached = int(runs.size()) - 1;
       }
-      const double per_it = (runs.back().ms - runs.front().ms) / double(budgets.back() - budgets.front());
+      const double per_it =
+          budgets.size() > 1 ? (runs.back().ms - runs.front().ms) / double(budgets.back() - budgets.front()) : 0.0;
       const PoseError last = pose_error(scene, runs.back().T);
       char to_target[64] = "not reached";
       if (reached >= 0) std::snprintf(to_target, sizeof to_target, "%d, %.0f ms (%.0f)", budgets[std::size_t(reached)],
@@ -93,12 +98,17 @@ int main(int argc, char** argv) {
   bool quick = false;
   int repeat = 1;
   std::string only, scene;
+  std::vector<int> budgets;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--quick")) quick = true;
     else if (!std::strcmp(argv[i], "--data") && i + 1 < argc) data = argv[++i];
     else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
     else if (!std::strcmp(argv[i], "--scene") && i + 1 < argc) scene = argv[++i];
+    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) only_threads = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--budgets") && i + 1 < argc) {
+      for (char* t = std::strtok(argv[++i], ","); t; t = std::strtok(nullptr, ",")) budgets.push_back(std::atoi(t));
+    }
   }
   std::vector<IcpPeer> all = seampath_icp_peers();
   for (auto& p : pcl_icp_peers()) all.push_back(p);
@@ -108,7 +118,7 @@ int main(int argc, char** argv) {
   std::vector<IcpPeer> peers;
   for (auto& p : all)
     if (only.empty() || p.name.find(only) != std::string::npos) peers.push_back(p);
-  const std::vector<int> budgets = quick ? std::vector<int>{1, 2, 3, 5, 10} : std::vector<int>{1, 2, 3, 5, 10, 20, 40};
+  if (budgets.empty()) budgets = quick ? std::vector<int>{1, 2, 3, 5, 10} : std::vector<int>{1, 2, 3, 5, 10, 20, 40};
   // The bunny's truth (bun.conf) is itself good to only ~0.1–0.5 mm (Stanford's alignment of the
   // range scans, data README), so a 0.05°/0.05 mm target would ask the methods to agree with the
   // truth's own error: 0.1°/0.1 mm is the tightest target the truth supports. The tee's truth is

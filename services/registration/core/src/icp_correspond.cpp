@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <utility>
 
 #include "icp_internal.hpp"
 #include "parallel.hpp"
@@ -29,15 +30,18 @@ std::vector<std::size_t> spatial_order(const std::vector<geom::Vec3>& pts) {
   for (const auto& p : pts) box.extend(p);
   const double extent = std::max(box.extent().maxCoeff(), 1e-12);
   const double scale = static_cast<double>((1u << 21) - 1) / extent;
-  std::vector<std::uint64_t> code(pts.size());
+  // Sort (code, index) pairs directly: an indirect comparator through code[] costs a cache miss
+  // per comparison on a 100k-point sample.
+  std::vector<std::pair<std::uint64_t, std::size_t>> keyed(pts.size());
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const Eigen::Vector3d g = (pts[i] - box.min) * scale;
-    code[i] = spread_bits(static_cast<std::uint64_t>(g.x())) | spread_bits(static_cast<std::uint64_t>(g.y())) << 1 |
-              spread_bits(static_cast<std::uint64_t>(g.z())) << 2;
+    keyed[i] = {spread_bits(static_cast<std::uint64_t>(g.x())) | spread_bits(static_cast<std::uint64_t>(g.y())) << 1 |
+                    spread_bits(static_cast<std::uint64_t>(g.z())) << 2,
+                i};
   }
+  std::sort(keyed.begin(), keyed.end());
   std::vector<std::size_t> order(pts.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return code[a] < code[b]; });
+  for (std::size_t i = 0; i < pts.size(); ++i) order[i] = keyed[i].second;
   return order;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "icp_internal.hpp"
 #include "parallel.hpp"
 #include "validation.hpp"
 
@@ -43,8 +44,13 @@ tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::
     return tl::unexpected(Error{ErrorCode::invalid_options, "gate_mm", "gate_mm must be a positive number"});
   SurfaceResiduals r;
   r.distance_mm.assign(points.size(), std::numeric_limits<double>::quiet_NaN());
+  // Queries in Morton order: neighbouring queries then walk the same k-d tree nodes and touch
+  // the same local planes (a randomly ordered 500k-point sample against a 1M-point scan: 4.3 s
+  // in input order). Results go back to the input order.
+  const std::vector<std::size_t> order = detail::spatial_order(points);
   detail::parallel_chunks(points.size(), options.threads, [&](unsigned, std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) {
+    for (std::size_t k = b; k < e; ++k) {
+      const std::size_t i = order[k];
       const SurfaceMatch m = scan.closest(T_scan_cad * points[i], options.gate_mm);
       if (m.found) r.distance_mm[i] = m.distance_mm;
     }
