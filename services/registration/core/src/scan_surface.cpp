@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <exception>
+#include <numeric>
 #include <string>
+#include <thread>
 
 #include <Eigen/Eigenvalues>
 
@@ -25,14 +28,57 @@ constexpr std::size_t kSpacingSamples = 4096;
 constexpr std::size_t kMaxCandidates = 16;
 constexpr std::size_t kMaxPlaneK = 64;
 constexpr double kSameSurfaceCos = 0.985;  // normals within ~10°: the same surface
+constexpr std::size_t kLeafSize = 10;
+
+// Below this many points one tree (the split and the second thread are not worth it).
+constexpr std::size_t kSplitBuildMin = 100000;
 
 void build_tree(ScanSurface::Impl& s) {
   s.bounds = s.cloud.bbox();
   s.origin = s.bounds.center();
-  s.fpoints.reserve(s.cloud.points.size());
-  for (const Vec3& p : s.cloud.points) s.fpoints.push_back((p - s.origin).cast<float>());
-  s.adaptor.pts = &s.fpoints;
-  s.tree = std::make_unique<detail::KdTree>(3, s.adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));  // builds
+  const std::size_t n = s.cloud.points.size();
+  s.fpoints.resize(n);
+  const bool split = n >= kSplitBuildMin && n < std::numeric_limits<std::uint32_t>::max() &&
+                     std::thread::hardware_concurrency() >= 2;
+  auto build = [&s](ScanSurface::Impl::Part& part, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) s.fpoints[i] = (s.cloud.points[s.to_cloud(i)] - s.origin).cast<float>();
+    part.offset = begin;
+    part.adaptor.pts = s.fpoints.data() + begin;
+    part.adaptor.count = end - begin;
+    part.tree = std::make_unique<detail::KdTree>(3, part.adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize));  // builds
+  };
+  if (!split) {
+    s.nparts = 1;
+    build(s.parts[0], 0, n);
+    return;
+  }
+  const Vec3 extent = s.bounds.extent();
+  extent.maxCoeff(&s.split_dim);
+  const int dim = s.split_dim;
+  s.perm.resize(n);
+  std::iota(s.perm.begin(), s.perm.end(), 0u);
+  const std::size_t mid = n / 2;
+  std::nth_element(s.perm.begin(), s.perm.begin() + static_cast<std::ptrdiff_t>(mid), s.perm.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return s.cloud.points[a][dim] < s.cloud.points[b][dim]; });
+  // Float rounding is monotonic: part 0's float coordinates stay ≤ the median's, part 1's ≥.
+  s.split = static_cast<float>(s.cloud.points[s.perm[mid]][dim] - s.origin[dim]);
+  s.nparts = 2;
+  std::exception_ptr error;
+  std::thread worker([&] {
+    try {
+      build(s.parts[0], 0, mid);
+    } catch (...) {
+      error = std::current_exception();
+    }
+  });
+  try {
+    build(s.parts[1], mid, n);
+  } catch (...) {
+    worker.join();
+    throw;
+  }
+  worker.join();
+  if (error) std::rethrow_exception(error);
 }
 
 // Lazy plane storage, and the median k-th-neighbour distance (over a subsample) as the spacing.
@@ -194,10 +240,19 @@ ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i) const {
   Plane pl;
   std::size_t idx[kMaxPlaneK];
   double d2[kMaxPlaneK];
+  // The k nearest, searched within 2 × the median k-th-neighbour distance first (the walk then
+  // prunes early), the whole tree where that holds fewer than k: the same k points either way.
+  auto nearest = [&](std::size_t k) {
+    if (spacing > 0 && k == plane_k) {
+      const std::size_t found = knn_within(cloud.points[i], k, 2 * spacing, idx, d2);
+      if (found == k) return found;
+    }
+    return knn(cloud.points[i], k, idx, d2);
+  };
   if (cloud.has_normals()) {
     // The scan's own normals win where it has them (an organised or stripe scan's come from its
     // image grid): the plane is the centroid of the k nearest and the point's normal; no PCA.
-    const std::size_t found = knn(cloud.points[i], plane_k, idx, d2);
+    const std::size_t found = nearest(plane_k);
     const Vec3& n = cloud.normals[i];
     pl.centre = Vec3::Zero();
     bool flat = found == plane_k;
@@ -221,7 +276,7 @@ ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i) const {
   // On a stripe scan the k nearest points may all lie on one stripe (a line): widen the
   // neighbourhood (4k, at most 64) so that it reaches the neighbouring stripes.
   for (const std::size_t k : {plane_k, std::min<std::size_t>(4 * plane_k, kMaxPlaneK)}) {
-    const std::size_t found = knn(cloud.points[i], std::min(k, kMaxPlaneK), idx, d2);
+    const std::size_t found = nearest(std::min(k, kMaxPlaneK));
     pl.centre = Vec3::Zero();
     for (std::size_t j = 0; j < found; ++j) pl.centre += cloud.points[idx[j]];
     pl.centre /= static_cast<double>(found);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <new>
 #include <type_traits>
 #include <memory>
@@ -23,10 +24,11 @@ namespace detail {
 // traffic of doubles for the search, which dominates a query; distances are then recomputed in
 // double, so only the choice among near-equal neighbours sees float rounding (~1e-4 mm).
 struct PointsAdaptor {
-  const std::vector<Eigen::Vector3f>* pts = nullptr;
-  [[nodiscard]] std::size_t kdtree_get_point_count() const { return pts->size(); }
+  const Eigen::Vector3f* pts = nullptr;  // one part of ScanSurface::Impl::fpoints
+  std::size_t count = 0;
+  [[nodiscard]] std::size_t kdtree_get_point_count() const { return count; }
   [[nodiscard]] float kdtree_get_pt(std::size_t i, std::size_t dim) const {
-    return (*pts)[i][static_cast<Eigen::Index>(dim)];
+    return pts[i][static_cast<Eigen::Index>(dim)];
   }
   template <class Box>
   bool kdtree_get_bbox(Box& /*unused*/) const {
@@ -47,7 +49,9 @@ class BoundedKnn {
   }
   [[nodiscard]] std::size_t size() const { return count_; }
   [[nodiscard]] bool full() const { return count_ == capacity_; }
+  std::size_t offset = 0;  // added to the indices of the part being searched
   bool addPoint(float dist, std::size_t index) {
+    index += offset;
     std::size_t i = count_;
     for (; i > 0 && dists_[i - 1] > dist; --i) {
       if (i < capacity_) dists_[i] = dists_[i - 1], indices_[i] = indices_[i - 1];
@@ -82,37 +86,77 @@ struct ScanSurface::Impl {
   std::optional<geom::TriangleMesh> mesh;  // with face normals
   std::unique_ptr<cad::RayScene> rays;     // mesh only
   geom::Vec3 origin = geom::Vec3::Zero();  // the tree's points are (p − origin) in float
-  std::vector<Eigen::Vector3f> fpoints;
-  detail::PointsAdaptor adaptor;
-  std::unique_ptr<detail::KdTree> tree;
+  // The k-d tree: one over all points, or, for a big scan, two built in parallel over the halves
+  // either side of the median along the longest axis (nanoflann 1.4 builds single-threaded, and
+  // the build of a 1M-point scan was the largest fixed cost of a registration). A query searches
+  // its own half, then the other only where that half is nearer than its k-th neighbour.
+  std::vector<Eigen::Vector3f> fpoints;  // in part order
+  std::vector<std::uint32_t> perm;       // fpoints index → cloud index (empty: identity)
+  struct Part {
+    detail::PointsAdaptor adaptor;
+    std::unique_ptr<detail::KdTree> tree;
+    std::size_t offset = 0;  // of its points in fpoints
+  };
+  Part parts[2];
+  int nparts = 1;
+  int split_dim = 0;
+  float split = 0;  // part 0: coordinate ≤ split, part 1: ≥ split (relative to origin, float)
   static constexpr std::size_t kMaxK = 64;
+
+  [[nodiscard]] std::size_t to_cloud(std::size_t i) const { return perm.empty() ? i : perm[i]; }
+  void search(detail::BoundedKnn& result, const Eigen::Vector3f& q) const {
+    if (nparts == 1) {
+      parts[0].tree->findNeighbors(result, q.data(), nanoflann::SearchParams());
+      return;
+    }
+    const float diff = q[split_dim] - split;
+    const int first = diff < 0 ? 0 : 1;
+    result.offset = parts[first].offset;
+    parts[first].tree->findNeighbors(result, q.data(), nanoflann::SearchParams());
+    if (diff * diff <= result.worstDist()) {
+      result.offset = parts[1 - first].offset;
+      parts[1 - first].tree->findNeighbors(result, q.data(), nanoflann::SearchParams());
+    }
+  }
 
   // k nearest (k ≤ kMaxK), nearest first; d2 exact in double.
   std::size_t knn(const geom::Vec3& p, std::size_t k, std::size_t* idx, double* d2) const {
-    const Eigen::Vector3f q = (p - origin).cast<float>();
-    float fd2[kMaxK];
-    const std::size_t n = tree->knnSearch(q.data(), std::min(k, kMaxK), idx, fd2);
-    for (std::size_t j = 0; j < n; ++j) d2[j] = (cloud.points[idx[j]] - p).squaredNorm();
-    return n;
+    return knn_bounded(p, std::min(k, kMaxK), std::numeric_limits<float>::max(), idx, d2);
   }
   // The same, only points within radius of p (fewer, or none, when the scan is farther).
   std::size_t knn_within(const geom::Vec3& p, std::size_t k, double radius, std::size_t* idx, double* d2) const {
-    const Eigen::Vector3f q = (p - origin).cast<float>();
-    float fd2[kMaxK];
-    k = std::min(k, kMaxK);
     // Float rounding of the coordinates: pad the radius so that no point the double test would
     // accept is pruned.
     const float r = static_cast<float>(radius * (1 + 1e-5) + 1e-3);
-    detail::BoundedKnn result(k, r * r, idx, fd2);
-    tree->findNeighbors(result, q.data(), nanoflann::SearchParams());
+    return knn_bounded(p, std::min(k, kMaxK), r * r, idx, d2);
+  }
+  std::size_t knn_bounded(const geom::Vec3& p, std::size_t k, float r2, std::size_t* idx, double* d2) const {
+    if (k == 0) return 0;
+    const Eigen::Vector3f q = (p - origin).cast<float>();
+    float fd2[kMaxK];
+    detail::BoundedKnn result(k, r2, idx, fd2);
+    search(result, q);
     const std::size_t n = result.size();
-    for (std::size_t j = 0; j < n; ++j) d2[j] = (cloud.points[idx[j]] - p).squaredNorm();
+    for (std::size_t j = 0; j < n; ++j) {
+      idx[j] = to_cloud(idx[j]);
+      d2[j] = (cloud.points[idx[j]] - p).squaredNorm();
+    }
     return n;
   }
   // Indices of the points within r of p (unsorted, appended to out).
   void within(const geom::Vec3& p, double r, std::vector<std::pair<std::size_t, float>>& out) const {
     const Eigen::Vector3f q = (p - origin).cast<float>();
-    tree->radiusSearch(q.data(), static_cast<float>(r * r), out, nanoflann::SearchParams(32, 0, false));
+    const auto r2 = static_cast<float>(r * r);
+    std::vector<std::pair<std::size_t, float>> part;
+    for (int k = 0; k < nparts; ++k) {
+      if (nparts == 2) {
+        const float diff = q[split_dim] - split;
+        if ((diff < 0) != (k == 0) && diff * diff > r2) continue;
+      }
+      part.clear();
+      parts[k].tree->radiusSearch(q.data(), r2, part, nanoflann::SearchParams(32, 0, false));
+      for (const auto& f : part) out.emplace_back(to_cloud(f.first + parts[k].offset), f.second);
+    }
   }
   // Local plane of a scan point (cloud only): centroid of its k neighbours and unit normal.
   struct Plane {
