@@ -8,3 +8,10 @@ foreach(part picking job)
                    ${CMAKE_CURRENT_BINARY_DIR}/output/${part} ${part})
   set_tests_properties(hmi_e2e_${part} PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TIMEOUT 240 RUN_SERIAL ON)
 endforeach()
+
+# The HMI's pure functions (SSE parser, job request, plain-language outcomes) under node's own
+# test runner, no browser; label unit, skipped without node.
+add_test(NAME hmi_modules
+         COMMAND bash -c "command -v node >/dev/null || { echo 'SKIP: no node'; exit 77; }; exec node --test \"$0\""
+                 ${CMAKE_CURRENT_SOURCE_DIR}/modules_test.mjs)
+set_tests_properties(hmi_modules PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 60)
