@@ -226,8 +226,8 @@ async function runJobs(page, checkPath) {
   await simulateScan(path.join(WORK, 'tjoint.ply'), 'scan');
   await simulateScan(path.join(WORK, 'tjoint-deformed.ply'), 'scan-deformed');
   await attachScan(page, 'scan');
-  // Pick again from the scanner's view, as an operator would: the approach vectors u then run
-  // along the scanner's lines of sight, and the registration finds each point on the scan.
+  // Pick again from the Scanner view, as an operator checking what the scanner sees would: the
+  // approach vectors u then run along its lines of sight. (Picks from the iso view pass too.)
   await page.click('button[data-view=scanner]');
   await page.click('#clear-points');
   await idle(page, () => { const s = window.seampathState; return s.busy === 0 && s.controlPoints.length === 0; });
