@@ -17,8 +17,14 @@ using geom::Vec3;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
+// Below this many pairs the sums run on the calling thread: a pass is ~1–2 ms on one core for
+// 100k pairs, less than starting and joining a second thread costs on a loaded machine (measured:
+// the solve phase took 5–10× longer on 2 threads than on 1 with other builds running).
+constexpr std::size_t kParallelReduceMin = 400000;
+
 template <class Acc, class Fn>
 Acc reduce(const Correspondences& c, unsigned threads, Fn&& add) {
+  if (c.p.size() < kParallelReduceMin) threads = 1;
   std::vector<Acc> part(resolve_threads(threads, c.p.size()));
   parallel_chunks(c.p.size(), threads, [&](unsigned k, std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i)
