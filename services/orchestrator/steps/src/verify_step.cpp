@@ -1,7 +1,8 @@
 // registration service adapter: POST /v1/verify (registration-verify-request.schema.json).
 // Request: the visible CAD sample, the scan (its scanned mesh where there is one, which the
 // service measures against as a surface, else the cloud: the schema takes one of them), the
-// cad path step's control points as they are, the job's thresholds and `registration` options.
+// cad path step's control points as they are, the job's thresholds and `registration` options,
+// and want_residuals (default on: the residual artifact shows up among the step's artifacts).
 // The response (registration-verify-response.schema.json) is normalised to the form
 // job_result.hpp documents; it is also kept whole as service_response.
 #include "steps.hpp"
@@ -23,6 +24,9 @@ nlohmann::json verify_body(const StepContext& ctx) {
   nlohmann::json thresholds = {{"global_rmse_mm", 0.5}, {"local_rmse_mm", 0.5}};
   if (ctx.request.contains("thresholds")) thresholds.update(ctx.request["thresholds"]);
   body["thresholds"] = std::move(thresholds);
+  // The per-point residuals as an artifact (the HMI's deviation heatmap), unless the job's
+  // registration block says otherwise.
+  if (!body.contains("want_residuals")) body["want_residuals"] = true;
   return body;
 }
 
