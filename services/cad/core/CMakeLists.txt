@@ -4,4 +4,4 @@ file(GLOB SEAMPATH_CAD_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 seampath_library(seampath_cad_core
   SOURCES ${SEAMPATH_CAD_CORE_SOURCES}
   PUBLIC_DEPS seampath_geometry tl::expected Eigen3::Eigen
-  PRIVATE_DEPS assimp::assimp embree Threads::Threads)
+  PRIVATE_DEPS assimp::assimp embree seampath_parallel)

@@ -1,7 +1,7 @@
 # bench_cad_pick: seampath::cad::pick vs raw Embree on the same scene vs Open3D's RaycastingScene.
 # A plain executable that prints a table (it is never a timed test).
 add_executable(bench_cad_pick bench_cad_pick.cpp raw_embree.cpp)
-target_link_libraries(bench_cad_pick PRIVATE seampath_cad_core embree Threads::Threads seampath_warnings)
+target_link_libraries(bench_cad_pick PRIVATE seampath_cad_core embree seampath_parallel seampath_warnings)
 # For ray_parallel.hpp only: the raw baselines split rays over threads exactly as pick() does.
 target_include_directories(bench_cad_pick PRIVATE ${PROJECT_SOURCE_DIR}/services/cad/core/src)
 if(Open3D_FOUND)
