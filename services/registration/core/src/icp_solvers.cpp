@@ -116,19 +116,32 @@ std::optional<Eigen::Isometry3d> point_to_point(const Correspondences& c, const 
   return dT;
 }
 
-// Linearised n_q·(R·p + t − q) with R ≈ I + [a]×, about c: J = [(p − c)×n; n].
-std::optional<Eigen::Isometry3d> point_to_plane(const Correspondences& c, const Vec3& centre, unsigned threads,
-                                               double null_ratio) {
+// The Gauss–Newton step of a linearised objective: Σ w·J·Jᵀ x = −Σ w·r·J over the pairs for
+// which row(i, J, r) gives a row (Jacobian J, residual r), solved by solve6.
+template <class Row>
+std::optional<Vec6> solve_linearised(const Correspondences& c, const Vec3& centre, unsigned threads, double null_ratio,
+                                     Row&& row) {
   const Normal6 s = reduce<Normal6>(c, threads, [&](Normal6& a, std::size_t i) {
-    const Vec3& n = c.nq[i];
     Vec6 J;
-    J << (c.p[i] - centre).cross(n), n;
+    double r = 0;
+    if (!row(i, J, r)) return;
     a.A.selfadjointView<Eigen::Upper>().rankUpdate(J, c.w[i]);
-    a.b += c.w[i] * n.dot(c.p[i] - c.q[i]) * J;
+    a.b += c.w[i] * r * J;
   });
   Normal6 full = s;
   full.A = s.A.selfadjointView<Eigen::Upper>();
-  const auto x = solve6(full, length_scale(c, centre), null_ratio);
+  return solve6(full, length_scale(c, centre), null_ratio);
+}
+
+// Linearised n_q·(R·p + t − q) with R ≈ I + [a]×, about c: J = [(p − c)×n; n].
+std::optional<Eigen::Isometry3d> point_to_plane(const Correspondences& c, const Vec3& centre, unsigned threads,
+                                               double null_ratio) {
+  const auto x = solve_linearised(c, centre, threads, null_ratio, [&](std::size_t i, Vec6& J, double& r) {
+    const Vec3& n = c.nq[i];
+    J << (c.p[i] - centre).cross(n), n;
+    r = n.dot(c.p[i] - c.q[i]);
+    return true;
+  });
   if (!x) return std::nullopt;
   Eigen::Isometry3d dT = Eigen::Isometry3d::Identity();
   dT.linear() = rotation_of(x->head<3>());
@@ -140,18 +153,14 @@ std::optional<Eigen::Isometry3d> point_to_plane(const Correspondences& c, const 
 // angle; linearised in ã = a·tan θ, t̃ = t / cos θ, applied as R·T(t)·R about c.
 std::optional<Eigen::Isometry3d> symmetric(const Correspondences& c, const Vec3& centre, unsigned threads,
                                           double null_ratio) {
-  const Normal6 s = reduce<Normal6>(c, threads, [&](Normal6& a, std::size_t i) {
+  const auto x = solve_linearised(c, centre, threads, null_ratio, [&](std::size_t i, Vec6& J, double& r) {
     const Vec3 nq = c.nq[i].dot(c.np[i]) < 0 ? Vec3(-c.nq[i]) : c.nq[i];
     const Vec3 n = c.np[i] + nq;
-    if (n.squaredNorm() < 1e-12) return;
-    Vec6 J;
+    if (n.squaredNorm() < 1e-12) return false;
     J << ((c.p[i] - centre) + (c.q[i] - centre)).cross(n), n;
-    a.A.selfadjointView<Eigen::Upper>().rankUpdate(J, c.w[i]);
-    a.b += c.w[i] * n.dot(c.p[i] - c.q[i]) * J;
+    r = n.dot(c.p[i] - c.q[i]);
+    return true;
   });
-  Normal6 full = s;
-  full.A = s.A.selfadjointView<Eigen::Upper>();
-  const auto x = solve6(full, length_scale(c, centre), null_ratio);
   if (!x) return std::nullopt;
   const Vec3 at = x->head<3>();
   const double theta = std::atan(at.norm());
