@@ -164,6 +164,7 @@ upload() {  # upload FILE MEDIA_TYPE: prints the artifact id
 }
 
 out_dir="${SEAMPATH_SAMPLE_OUT:-$repo/sample-job-output}"
+lib="$repo/deploy/lib"  # the sample job's request builders, shared with the jobs e2e test and benchmark
 mkdir -p "$out_dir"
 workpiece="$build_dir/tools/workpiece/seampath-workpiece"
 "$workpiece" tjoint "$run_dir/tjoint.ply"
@@ -180,16 +181,10 @@ welding_job() {
   real_id="$(upload "$part" application/x-ply)"
   # The scanner: the scan service's simulator renders what the structured-light camera would
   # capture of the real part (noise σ = 2 grey levels).
-  sim="$(call POST "$SEAMPATH_SCAN_URL/v1/scans/simulate" "$(jq -c --arg mesh "$real_id" \
-    '{mesh: $mesh, units: "mm", mesh_pose: .true_pose, calibration, robot_pose, hand_eye,
-      options: {noise_sigma: 2, seed: 7}}' <<<"$cell")")"
+  sim="$(call POST "$SEAMPATH_SCAN_URL/v1/scans/simulate" \
+    "$(jq -c --arg mesh "$real_id" --argjson seed 7 -f "$lib/tjoint-simulate.jq" <<<"$cell")")"
   image="$(jq -r .image <<<"$sim")"
-  request="$(jq -c --arg cad "$cad_id" --arg image "$image" \
-    '{cad: {artifact: $cad, units: "mm", pose: .nominal_pose},
-      path: {rays: .rays},
-      scans: [{image: $image, calibration, robot_pose, hand_eye}],
-      thresholds: {global_rmse_mm: 0.3, local_rmse_mm: 0.3},
-      export: {formats: ["rapid", "krl", "xml", "json"]}}' <<<"$cell")"
+  request="$(jq -c --arg cad "$cad_id" --arg image "$image" --arg mode cad -f "$lib/tjoint-job.jq" <<<"$cell")"
   local t0=$SECONDS
   accepted="$(call POST "$orch/v1/jobs" "$request")"
   job_id="$(jq -r .id <<<"$accepted")"
@@ -201,27 +196,22 @@ welding_job() {
     sleep 0.2
   done
   echo "state:     $state after $((SECONDS - t0)) s"
-  # Each step's wall time from its timestamps (ISO 8601 with milliseconds).
-  jq -r 'def t: (.[0:19] + "Z" | fromdateiso8601) + ((.[20:23] | tonumber) / 1000);
-    "steps:     " + ([.steps[] | "\(.name) \(.state)" + (if .started_at and .finished_at
-      then " \(((.finished_at | t) - (.started_at | t)) * 1000 | round) ms" else "" end)] | join(", "))' <<<"$job"
+  echo "steps:     $(jq -r -f "$lib/step-times.jq" <<<"$job")"
   [[ $state == succeeded || $state == flagged ]] || fail "job $job_id ended $state: $(jq -c .error <<<"$job")"
-  jq -r --argjson truth "$(jq -c .true_seam_points <<<"$cell")" '.result |
+  local errors  # each control point's distance from the true seam point, mm
+  errors="$(jq -c --argjson truth "$(jq -c .true_seam_points <<<"$cell")" -f "$lib/seam-errors.jq" <<<"$job")"
+  jq -r --argjson errors "$errors" '.result |
     "verdict:   \(.verdict)",
     "RMSE:      global \(.global_rmse_mm * 1000 | round / 1000) mm, local \(.local_rmse_mm * 1000 | round / 1000) mm (thresholds 0.3 / 0.3)",
     (.control_points | to_entries[] | .key as $k | .value as $c |
-      "control point \($k): deviation \($c.deviation_mm * 1000 | round / 1000) mm, \(
-        [range(3) | ($c.translated[.] - $truth[$k][.]) | . * .] | add | sqrt * 1000 | round / 1000
-      ) mm from the true seam point"),
+      "control point \($k): deviation \($c.deviation_mm * 1000 | round / 1000) mm, \($errors[$k] * 1000 | round / 1000) mm from the true seam point"),
     (.reasons // [] | .[] | "reason:    \(.message // .)")' <<<"$job"
   local verdict
   verdict="$(jq -r .result.verdict <<<"$job")"
   [[ $verdict == "$expect" ]] || fail "job $job_id ($name): verdict $verdict, expected $expect"
   if [[ $expect == proceed ]]; then
     # Every translated control point within 0.3 mm of where the seam really is.
-    jq -e --argjson truth "$(jq -c .true_seam_points <<<"$cell")" \
-      '[.result.control_points | to_entries[] | .key as $k | .value.translated as $t |
-        ([range(3) | ($t[.] - $truth[$k][.]) | . * .] | add | sqrt)] | all(. < 0.3)' <<<"$job" >/dev/null ||
+    jq -e 'all(. < 0.3)' <<<"$errors" >/dev/null ||
       fail "a control point is more than 0.3 mm from the true seam point"
     local key file
     for key in $(jq -r '.result.programs | keys[]' <<<"$job"); do

@@ -20,6 +20,7 @@ set -a
 . "$env_file"
 set +a
 orch="$SEAMPATH_ORCHESTRATOR_URL"
+lib="$repo/deploy/lib"  # the sample job's request builders
 post() { curl -fsS -m 60 -X POST -H 'Content-Type: application/json' --data-binary "$2" "$1"; }
 now_ms() { date +%s%3N; }
 
@@ -29,13 +30,9 @@ cell="$(cat "$run_dir/cell.json")"
 cad="$(curl -fsS -X POST -H 'Content-Type: application/x-ply' --data-binary "@$run_dir/tjoint.ply" "$orch/v1/artifacts" | jq -r .id)"
 request_for() {  # request_for SEED: a job request on a new simulated scan
   local image
-  image="$(post "$SEAMPATH_SCAN_URL/v1/scans/simulate" "$(jq -c --arg mesh "$cad" --argjson seed "$1" \
-    '{mesh: $mesh, units: "mm", mesh_pose: .true_pose, calibration, robot_pose, hand_eye,
-      options: {noise_sigma: 2, seed: $seed}}' <<<"$cell")" | jq -r .image)"
-  jq -c --arg cad "$cad" --arg image "$image" \
-    '{cad: {artifact: $cad, units: "mm", pose: .nominal_pose}, path: {rays: .rays},
-      scans: [{image: $image, calibration, robot_pose, hand_eye}],
-      thresholds: {global_rmse_mm: 0.3, local_rmse_mm: 0.3}, export: {formats: ["rapid", "krl", "xml", "json"]}}' <<<"$cell"
+  image="$(post "$SEAMPATH_SCAN_URL/v1/scans/simulate" \
+    "$(jq -c --arg mesh "$cad" --argjson seed "$1" -f "$lib/tjoint-simulate.jq" <<<"$cell")" | jq -r .image)"
+  jq -c --arg cad "$cad" --arg image "$image" --arg mode cad -f "$lib/tjoint-job.jq" <<<"$cell"
 }
 wait_done() {  # wait_done ID: polls every 10 ms until a terminal state; prints the job
   local job state
@@ -46,10 +43,7 @@ wait_done() {  # wait_done ID: polls every 10 ms until a terminal state; prints 
     sleep 0.01
   done
 }
-steps_of() {
-  jq -r 'def t: (.[0:19] + "Z" | fromdateiso8601) + ((.[20:23] | tonumber) / 1000);
-    [.steps[] | select(.started_at and .finished_at) | "\(.name) \(((.finished_at | t) - (.started_at | t)) * 1000 | round)"] | join(", ")'
-}
+steps_of() { jq -r -f "$lib/step-times.jq"; }
 
 echo "machine: $(nproc) cores, $(awk '/model name/ {$1=$2=$3=""; print; exit}' /proc/cpuinfo | sed 's/^ *//'), load $(cut -d' ' -f1 /proc/loadavg)"
 # The first job loads the CAD mesh into the cad service's cache; it is reported apart.
@@ -62,7 +56,7 @@ for i in $(seq 0 "$n"); do
   wall=$(($(now_ms) - t0))
   [[ "$(jq -r .result.verdict <<<"$job")" == proceed ]] || { echo "job $id: $(jq -c '{state, error}' <<<"$job")" >&2; exit 1; }
   if ((i == 0)); then
-    echo "first job (CAD not cached yet): $wall ms: $(steps_of <<<"$job") ms"
+    echo "first job (CAD not cached yet): $wall ms: $(steps_of <<<"$job")"
   else
     walls+=("$wall")
     splits+=("$(steps_of <<<"$job")")
@@ -70,7 +64,7 @@ for i in $(seq 0 "$n"); do
 done
 median_index=$(printf '%s\n' "${walls[@]}" | cat -n | sort -k2 -n | awk -v m=$(((n + 1) / 2)) 'NR == m {print $1 - 1}')
 echo "submission → verdict, one job at a time, median of $n: ${walls[$median_index]} ms (all: ${walls[*]} ms)"
-echo "  steps of the median job: ${splits[$median_index]} ms"
+echo "  steps of the median job: ${splits[$median_index]}"
 
 declare -a requests=() ids=()
 for i in $(seq 1 "$k"); do requests+=("$(request_for $((1000 + i)))"); done

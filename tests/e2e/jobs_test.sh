@@ -18,6 +18,7 @@ set -euo pipefail
 build_dir="$(cd "${1:?usage: jobs_test.sh BUILD_DIR}" && pwd)"
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 launch="$repo/deploy/launch.sh"
+lib="$repo/deploy/lib"  # the sample job's request builders
 work="$(mktemp -d "${TMPDIR:-/tmp}/seampath-jobs-test.XXXXXX")"
 run_dir="$work/run"
 started=0
@@ -110,24 +111,18 @@ job_request() {
   local cell real_id image
   cell="$(cat "$1")"
   real_id="$(upload "$2" application/x-ply)"
-  image="$(call POST "$SEAMPATH_SCAN_URL/v1/scans/simulate" "$(jq -c --arg mesh "$real_id" \
-    '{mesh: $mesh, units: "mm", mesh_pose: .true_pose, calibration, robot_pose, hand_eye,
-      options: {noise_sigma: 2, seed: 7}}' <<<"$cell")" | jq -r .image)"
-  jq -c --arg cad "$cad_id" --arg image "$image" --arg mode "${3:-cad}" \
-    '{path: {rays: .rays}, scans: [{image: $image, calibration, robot_pose, hand_eye}],
-      thresholds: {global_rmse_mm: 0.3, local_rmse_mm: 0.3}, export: {formats: ["rapid", "krl", "xml", "json"]}}
-     + (if $mode == "online" then {} else {cad: {artifact: $cad, units: "mm", pose: .nominal_pose}} end)' <<<"$cell"
+  image="$(call POST "$SEAMPATH_SCAN_URL/v1/scans/simulate" \
+    "$(jq -c --arg mesh "$real_id" --argjson seed 7 -f "$lib/tjoint-simulate.jq" <<<"$cell")" | jq -r .image)"
+  jq -c --arg cad "$cad_id" --arg image "$image" --arg mode "${3:-cad}" -f "$lib/tjoint-job.jq" <<<"$cell"
 }
 truth="$(jq -c .true_seam_points "$work/cell.json")"
 request="$(job_request "$work/cell.json" "$work/tjoint.ply")"
 
 # 1. The T-joint job.
 job="$(wait_final "$(submit "$request")")"
-if [[ $(jq -r .state <<<"$job") == succeeded ]] &&
-  jq -e --argjson truth "$truth" '[.result.control_points | to_entries[] | .key as $k | .value.translated as $t |
-    ([range(3) | ($t[.] - $truth[$k][.]) | . * .] | add | sqrt)] | length == 3 and all(. < 0.3)' <<<"$job" >/dev/null; then
-  pass "T-joint job succeeded: $(jq -c --argjson truth "$truth" '[.result.control_points | to_entries[] | .key as $k |
-    .value.translated as $t | ([range(3) | ($t[.] - $truth[$k][.]) | . * .] | add | sqrt * 1000 | round / 1000)]' <<<"$job") mm from the true seam points"
+errors="$(jq -c --argjson truth "$truth" -f "$lib/seam-errors.jq" <<<"$job" 2>/dev/null)" || errors="[]"  # no result: fails below
+if [[ $(jq -r .state <<<"$job") == succeeded ]] && jq -e 'length == 3 and all(. < 0.3)' <<<"$errors" >/dev/null; then
+  pass "T-joint job succeeded: $(jq -c 'map(. * 1000 | round / 1000)' <<<"$errors") mm from the true seam points"
 else
   fail "T-joint job: $(jq -c '{state, error, result: (.result | {verdict, global_rmse_mm, local_rmse_mm, reasons})}' <<<"$job")"
 fi
