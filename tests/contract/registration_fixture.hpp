@@ -11,26 +11,17 @@
 
 #include <Eigen/Geometry>
 
-#include "seampath/artifacts/artifact_client.hpp"
 #include "seampath/geometry/json_codec.hpp"
 #include "seampath/geometry/ply.hpp"
-#include "service_test.hpp"
+#include "compute_service_test.hpp"
 
 namespace seampath::contract {
 
-class RegistrationContract : public ServiceTest {
+class RegistrationContract : public ComputeServiceTest {
  protected:
-  RegistrationContract() : ServiceTest("registration", "--artifacts-dir", {}) {}
+  RegistrationContract() : ComputeServiceTest("registration") {}
   std::string store(const std::string& bytes, const std::string& type = "application/x-ply") {
-    auto client = artifacts::open_artifacts_dir(dir_);
-    EXPECT_TRUE(client);
-    auto ref = (*client)->put(bytes, type);
-    EXPECT_TRUE(ref);
-    return ref->id.str();
-  }
-  std::string read_back(const std::string& id) {
-    auto client = artifacts::open_artifacts_dir(dir_);
-    return (*client)->get(*artifacts::ArtifactId::parse(id))->bytes;
+    return ComputeServiceTest::store(bytes, type);
   }
 };
 

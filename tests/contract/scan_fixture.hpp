@@ -9,26 +9,14 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "seampath/artifacts/artifact_client.hpp"
 #include "seampath/scan/simulator.hpp"
-#include "service_test.hpp"
+#include "compute_service_test.hpp"
 
 namespace seampath::contract {
 
-class ScanContract : public ServiceTest {
+class ScanContract : public ComputeServiceTest {
  protected:
-  ScanContract() : ServiceTest("scan", "--artifacts-dir", {}) {}
-  std::string store(const std::string& bytes, const std::string& type) {
-    auto client = artifacts::open_artifacts_dir(dir_);
-    EXPECT_TRUE(client);
-    auto ref = (*client)->put(bytes, type);
-    EXPECT_TRUE(ref);
-    return ref->id.str();
-  }
-  std::string read_back(const std::string& id) {
-    auto client = artifacts::open_artifacts_dir(dir_);
-    return (*client)->get(*artifacts::ArtifactId::parse(id))->bytes;
-  }
+  ScanContract() : ComputeServiceTest("scan") {}
 };
 
 // scan::example_calibration() in JSON.
