@@ -1,6 +1,8 @@
 // Contract of the scan service's decode, cloud and simulate routes (issue 4) and their input
 // checks; responses validated against proto-json. The merge route: scan_merge_test.cpp.
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstring>
 
 #include <opencv2/core.hpp>
@@ -27,7 +29,7 @@ TEST_F(ScanContract, XyzCloudInMetresIsPlacedInTheBaseFrameWithNaNsCounted) {
   auto out = nlohmann::json::parse(r.body);
   EXPECT_EQ(out["points"], 25);
   EXPECT_EQ(out["report"]["dropped_non_finite"], 1);
-  EXPECT_FALSE(out.contains("mesh"));  // ingestion keeps no grid to triangulate
+  EXPECT_FALSE(out.contains("mesh"));  // XYZ has no grid to triangulate
   EXPECT_EQ(out["report"]["mesh_reason"], "unorganised cloud");
   const std::string ply = read_back(out["cloud"]);
   const std::size_t header = ply.find("end_header\n") + 11;
@@ -40,6 +42,86 @@ TEST_F(ScanContract, XyzCloudInMetresIsPlacedInTheBaseFrameWithNaNsCounted) {
     EXPECT_NEAR(v[2], 0.0f, 1e-4);
     EXPECT_NEAR(std::abs(v[5]), 1.0f, 1e-4);  // the plane's normal is ±z
   }
+}
+
+// An organised PCD in metres, 6 × 4 points 2 mm apart seen from its sensor at the origin along
+// +z: a plane at 200 mm (columns 0–2), a 5 mm step up to 205 mm (columns 3–5), a NaN at row 2,
+// column 4. `height` 1 writes the same points as an unorganised cloud.
+std::string stepped_pcd(int width, int height) {
+  std::string pcd = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " + std::to_string(width) +
+                    "\nHEIGHT " + std::to_string(height) + "\nPOINTS 24\nDATA ascii\n";
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 6; ++c) {
+      pcd += r == 2 && c == 4 ? std::string("nan nan nan\n")
+                              : std::to_string(0.002 * c) + " " + std::to_string(0.002 * r) + " " + (c < 3 ? "0.2\n" : "0.205\n");
+    }
+  }
+  return pcd;
+}
+
+// encode_ply(TriangleMesh): float32 x y z per vertex, then per face a uchar 3 and three int32.
+struct PlyMesh {
+  std::vector<geom::Vec3> vertices;
+  std::vector<std::array<std::int32_t, 3>> faces;
+};
+PlyMesh read_ply_mesh(const std::string& ply) {
+  const std::size_t nv = std::stoul(ply.substr(ply.find("element vertex ") + 15));
+  const std::size_t nf = std::stoul(ply.substr(ply.find("element face ") + 13));
+  std::size_t at = ply.find("end_header\n") + 11;
+  EXPECT_EQ(ply.size() - at, nv * 12 + nf * 13);
+  PlyMesh m;
+  for (std::size_t i = 0; i < nv; ++i, at += 12) {
+    float v[3];
+    std::memcpy(v, ply.data() + at, sizeof v);
+    m.vertices.emplace_back(v[0], v[1], v[2]);
+  }
+  for (std::size_t i = 0; i < nf; ++i, at += 13) {
+    EXPECT_EQ(ply[at], 3);
+    std::memcpy(m.faces.emplace_back().data(), ply.data() + at + 1, 12);
+  }
+  return m;
+}
+
+TEST_F(ScanContract, OrganisedPcdGivesAMeshThatDoesNotBridgeTheStep) {
+  // Rotated 90° about x and moved +100 mm in x: the sensor lands at (100, 0, 0) and base y = −z.
+  const nlohmann::json pose = {{"position", {100, 0, 0}}, {"quaternion", {std::sqrt(0.5), std::sqrt(0.5), 0, 0}}};
+  auto r = post("/v1/scans/cloud", nlohmann::json{{"cloud", store(stepped_pcd(6, 4), "text/plain")}, {"format", "pcd"},
+                                                  {"units", "m"}, {"pose", pose}}.dump());
+  ASSERT_EQ(r.status, 200u) << r.body;
+  EXPECT_TRUE(matches_schema(r.body, "scan-result.schema.json"));
+  const auto out = nlohmann::json::parse(r.body);
+  EXPECT_EQ(out["points"], 23);
+  EXPECT_EQ(out["report"]["dropped_non_finite"], 1);
+  EXPECT_FALSE(out["report"].contains("mesh_reason"));
+  ASSERT_TRUE(out.contains("mesh"));
+  // 15 cells of 2 triangles: the 3 across the step give none (5 mm > the 2 mm limit, in mm after
+  // the unit scaling), the 4 around the NaN give 1 + 0 + 0 + 1; 8 × 2 + 2 = 18.
+  EXPECT_EQ(out["report"]["mesh_triangles"], 18);
+  const PlyMesh mesh = read_ply_mesh(read_back(out["mesh"]));
+  ASSERT_EQ(mesh.faces.size(), 18u);
+  // The mesh's vertices are the cloud's points, in the base frame.
+  const auto cloud = ply_float_rows(read_back(out["cloud"]), 6);
+  ASSERT_EQ(mesh.vertices.size(), cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    EXPECT_EQ(mesh.vertices[i], geom::Vec3(cloud[i][0], cloud[i][1], cloud[i][2])) << i;
+  }
+  const geom::Vec3 sensor(100, 0, 0);
+  for (const auto& f : mesh.faces) {
+    ASSERT_TRUE(std::all_of(f.begin(), f.end(), [&](std::int32_t i) { return i >= 0 && std::size_t(i) < cloud.size(); }));
+    const geom::Vec3 &a = mesh.vertices[std::size_t(f[0])], &b = mesh.vertices[std::size_t(f[1])], &c = mesh.vertices[std::size_t(f[2])];
+    EXPECT_LT(std::abs(a.y() - b.y()) + std::abs(a.y() - c.y()), 1.0);  // one side of the step
+    EXPECT_GT((b - a).cross(c - a).dot(sensor - a), 0);                  // wound towards the sensor
+  }
+
+  // The same points without their grid: no mesh, and the response says why.
+  r = post("/v1/scans/cloud", nlohmann::json{{"cloud", store(stepped_pcd(24, 1), "text/plain")}, {"format", "pcd"},
+                                             {"units", "m"}}.dump());
+  ASSERT_EQ(r.status, 200u) << r.body;
+  EXPECT_TRUE(matches_schema(r.body, "scan-result.schema.json"));
+  const auto flat = nlohmann::json::parse(r.body);
+  EXPECT_EQ(flat["points"], 23);
+  EXPECT_FALSE(flat.contains("mesh"));
+  EXPECT_EQ(flat["report"]["mesh_reason"], "unorganised cloud");
 }
 
 TEST_F(ScanContract, CloudErrorsAreProblems) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "calibration_codec.hpp"
 #include "merge_route.hpp"
@@ -13,6 +14,7 @@
 #include "seampath/imaging/png.hpp"
 #include "seampath/cad/mesh_loading.hpp"
 #include "seampath/scan/cloud_merge.hpp"
+#include "seampath/scan/organised_mesh.hpp"
 #include "seampath/scan/simulator.hpp"
 #include "seampath/scan/stripe_decoder.hpp"
 #include "seampath/service/json_request.hpp"
@@ -159,15 +161,25 @@ class ScanRoutes {
     auto read = read_cloud_input(artifacts_, *body, "");
     if (!read) return read.error();
     geom::PointCloud cloud = finish_cloud(std::move(read->cloud), *pose);
+    // An organised cloud's mesh, as decoding gives one: on the placed points themselves, with
+    // depth measured from the placed sensor (the cloud frame's origin, where the normals face).
+    std::optional<geom::TriangleMesh> mesh;
+    if (read->grid) mesh = scan::organised_mesh(cloud, *read->grid, scan::kDefaultMaxDepthJumpMm, pose->translation());
     const double total_ms = ms_since(start);
     auto ref = artifacts_.put(geom::encode_ply(cloud), "application/x-ply");
     if (!ref) return artifacts::problem_for(ref.error());
-    return service::json_ok(200, {{"cloud", ref->id.str()},
-                                  {"points", cloud.points.size()},
-                                  // No grid survives read_cloud, and no surface is guessed from scattered points.
-                                  {"report", {{"dropped_non_finite", read->dropped_non_finite},
-                                              {"mesh_reason", "unorganised cloud"},
-                                              {"timing_ms", {{"total", total_ms}}}}}});
+    nlohmann::json out = {{"cloud", ref->id.str()}, {"points", cloud.points.size()}};
+    nlohmann::json report = {{"dropped_non_finite", read->dropped_non_finite}, {"timing_ms", {{"total", total_ms}}}};
+    if (mesh) {
+      auto mesh_ref = artifacts_.put(geom::encode_ply(*mesh), "application/x-ply");
+      if (!mesh_ref) return artifacts::problem_for(mesh_ref.error());
+      out["mesh"] = mesh_ref->id.str();
+      report["mesh_triangles"] = mesh->triangles.size();
+    } else {
+      report["mesh_reason"] = "unorganised cloud";  // no surface is guessed from scattered points
+    }
+    out["report"] = std::move(report);
+    return service::json_ok(200, std::move(out));
   }
 
  private:

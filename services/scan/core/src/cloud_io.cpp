@@ -9,7 +9,8 @@ namespace {
 
 bool starts_with_word(std::string_view s, std::string_view w) { return s.substr(0, w.size()) == w; }
 
-// Drops non-finite points, scales to mm, and keeps normals only if all kept ones are usable.
+// Drops non-finite points, scales to mm, and keeps normals only if all kept ones are usable;
+// an organised cloud's grid maps each cell to its kept point (or −1).
 tl::expected<CloudRead, CloudError> finish(detail::RawCloud raw, CloudFormat format,
                                            double mm_per_unit) {
   CloudRead out;
@@ -19,8 +20,14 @@ tl::expected<CloudRead, CloudError> finish(detail::RawCloud raw, CloudFormat for
   bool normals_ok = has_normals;
   out.cloud.points.reserve(raw.points.size());
   if (has_normals) out.cloud.normals.reserve(raw.points.size());
+  if (raw.grid_height > 0) {
+    out.grid = OrganisedGrid{raw.grid_width, raw.grid_height, {}};
+    out.grid->cells.reserve(raw.points.size());
+  }
   for (std::size_t i = 0; i < raw.points.size(); ++i) {
-    if (!raw.points[i].allFinite()) {
+    const bool kept = raw.points[i].allFinite();
+    if (out.grid) out.grid->cells.push_back(kept ? std::int32_t(out.cloud.points.size()) : -1);
+    if (!kept) {
       ++out.dropped_non_finite;
       continue;
     }

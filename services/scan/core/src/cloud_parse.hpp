@@ -21,6 +21,7 @@ struct RawCloud {
   std::vector<geom::Vec3> points;
   std::vector<geom::Vec3> normals;  // empty or one per point
   std::size_t declared = 0;
+  int grid_width = 0, grid_height = 0;  // an organised PCD's WIDTH × HEIGHT = points, else 0
 };
 
 using ParseResult = tl::expected<RawCloud, std::string>;

@@ -38,6 +38,7 @@ std::optional<Scalar> pcd_scalar(char type, std::size_t size) {
 
 struct Header {
   std::vector<Field> fields;
+  std::size_t width = 0, height = 1;
   std::size_t points = 0;
   std::string data;
   std::size_t body = 0;
@@ -46,7 +47,6 @@ struct Header {
 tl::expected<Header, std::string> parse_header(std::string_view bytes) {
   Header h;
   std::vector<std::string_view> names, sizes, types, counts;
-  std::size_t width = 0, height = 1;
   bool have_points = false;
   std::size_t pos = 0;
   while (auto line = next_line(bytes, pos)) {
@@ -69,9 +69,9 @@ tl::expected<Header, std::string> parse_header(std::string_view bytes) {
     else if (w[0] == "COUNT")
       counts = rest;
     else if (w[0] == "WIDTH")
-      ok = number(width);
+      ok = number(h.width);
     else if (w[0] == "HEIGHT")
-      ok = number(height);
+      ok = number(h.height);
     else if (w[0] == "POINTS")
       ok = have_points = number(h.points);
     else if (w[0] == "DATA" && rest.size() == 1) {
@@ -89,7 +89,7 @@ tl::expected<Header, std::string> parse_header(std::string_view bytes) {
       counts.size() != names.size()) {
     return tl::unexpected(std::string("PCD: FIELDS, SIZE, TYPE and COUNT disagree"));
   }
-  if (!have_points) h.points = width * height;
+  if (!have_points) h.points = h.width * h.height;
   std::size_t offset = 0;
   for (std::size_t i = 0; i < names.size(); ++i) {
     const auto size = to_double(sizes[i]);
@@ -137,6 +137,13 @@ ParseResult parse_pcd(std::string_view bytes) {
   }
   RawCloud raw;
   raw.declared = n;
+  // HEIGHT rows of WIDTH points, NaN holes included, is how PCL writes a sensor's organised
+  // cloud; the bounds keep the product exact and the cells within int32.
+  if (h->height > 1 && h->width <= n && h->height <= n && h->width * h->height == n &&
+      n <= std::size_t(INT32_MAX)) {
+    raw.grid_width = static_cast<int>(h->width);
+    raw.grid_height = static_cast<int>(h->height);
+  }
   raw.points.resize(n);
   if (normals) raw.normals.resize(n);
   // value(i, k): coordinate k (x y z nx ny nz) of point i, in whichever layout the data uses.

@@ -1,10 +1,9 @@
 // Decoder input and output helpers: image reading, grid meshing, transform to the base frame.
-#include <cmath>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "grid_triangles.hpp"
 #include "stripe_internal.hpp"
 
 namespace seampath::scan {
@@ -52,24 +51,13 @@ tl::expected<GreyImage, DecodeError> read_image(std::span<const std::uint8_t> by
 geom::TriangleMesh grid_mesh(const DecodedScan& scan, const Calibration& c, double max_jump_mm) {
   geom::TriangleMesh mesh;
   mesh.vertices.reserve(scan.points.size());
-  for (const auto& p : scan.points) mesh.vertices.push_back(p.p_S);
-  auto cell = [&](int s, int col) { return scan.grid[std::size_t(s) * std::size_t(scan.grid_width) + std::size_t(col)]; };
-  auto depth = [&](int i) { return c.Dp - scan.points[std::size_t(i)].p_S.x(); };
-  // A depth jump between grid neighbours is an occlusion edge or a step, not surface: no bridge.
-  auto add = [&](int a, int b, int d) {
-    if (a < 0 || b < 0 || d < 0) return;
-    const double da = depth(a), db = depth(b), dd = depth(d);
-    if (std::abs(da - db) > max_jump_mm || std::abs(db - dd) > max_jump_mm || std::abs(da - dd) > max_jump_mm) return;
-    mesh.triangles.emplace_back(a, b, d);
-  };
-  for (int s = 0; s + 1 < scan.grid_stripes; ++s) {
-    for (int col = 0; col + 1 < scan.grid_width; ++col) {
-      // Stripe s + 1 lies above stripe s on the image. Corners: lower-left, lower-right, upper-*.
-      const int ll = cell(s, col), lr = cell(s, col + 1), ul = cell(s + 1, col), ur = cell(s + 1, col + 1);
-      add(ll, lr, ul);
-      add(lr, ur, ul);
-    }
+  std::vector<double> depth;  // d = Dp − x, along the camera's axis
+  depth.reserve(scan.points.size());
+  for (const auto& p : scan.points) {
+    mesh.vertices.push_back(p.p_S);
+    depth.push_back(c.Dp - p.p_S.x());
   }
+  mesh.triangles = detail::grid_triangles(scan.grid_stripes, scan.grid_width, scan.grid, depth, max_jump_mm);
   geom::update_face_normals(mesh);
   return mesh;
 }

@@ -2,6 +2,7 @@
 // Cloud ingestion (DESIGN.md §1: clouds arrive as artifacts; §2: everything in millimetres).
 // Reads PLY (ASCII or binary, either endianness), PCD (ascii, binary, binary_compressed) and
 // XYZ text from memory, drops non-finite points and scales to mm. No PCL types leak out.
+// An organised PCD keeps its grid, so that its scanned mesh can be triangulated (organised_mesh).
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -10,6 +11,7 @@
 #include <tl/expected.hpp>
 
 #include "seampath/geometry/types.hpp"
+#include "seampath/scan/organised_mesh.hpp"
 
 namespace seampath::scan {
 
@@ -31,6 +33,8 @@ struct CloudRead {
   std::size_t dropped_non_finite = 0;  // points with a NaN/Inf coordinate, not in `cloud`
   std::size_t declared_points = 0;     // header count (PLY/PCD) or data lines (XYZ)
   CloudFormat format = CloudFormat::detect;  // the format actually read
+  // PCD with HEIGHT > 1 and WIDTH × HEIGHT points only: each kept point's cell, dropped ones −1.
+  std::optional<OrganisedGrid> grid;
 };
 
 // `mm_per_unit` scales coordinates (1000 for files in metres, 1 for files in mm); normals are

@@ -11,6 +11,7 @@
 #include <tl/expected.hpp>
 
 #include "seampath/geometry/types.hpp"
+#include "seampath/scan/organised_mesh.hpp"
 #include "seampath/scan/scanner_model.hpp"
 
 namespace seampath::scan {
@@ -87,8 +88,9 @@ tl::expected<DecodedScan, DecodeError> decode(const GreyImage& img, const Calibr
                                               const DecodeOptions& opt = {});
 
 // Triangles between neighbouring stripes and columns of the grid; a triangle is left out where
-// two of its corners differ in depth (d = Dp − x) by more than max_jump_mm.
-geom::TriangleMesh grid_mesh(const DecodedScan& scan, const Calibration& calib, double max_jump_mm = 2.0);
+// two of its corners differ in depth (d = Dp − x) by more than max_jump_mm (the rule
+// organised_mesh shares).
+geom::TriangleMesh grid_mesh(const DecodedScan& scan, const Calibration& calib, double max_jump_mm = kDefaultMaxDepthJumpMm);
 
 // p_base = T_base_S · p_S for every decoded point (T_base_S = robot_pose · hand_eye).
 std::vector<geom::Vec3> to_base(const DecodedScan& scan, const Eigen::Isometry3d& T_base_S);
