@@ -6,3 +6,4 @@ add_subdirectory(artifacts)  # seampath_artifacts: sha256, blob store, artifact 
 add_subdirectory(service)    # seampath_service: options, shared endpoints, service main loop
 add_subdirectory(imaging)    # seampath_imaging: PNG encoding of images and depth maps (OpenCV)
 add_subdirectory(parallel)   # seampath_parallel: [0, n) split over std::threads (header only)
+add_subdirectory(memory)     # seampath_memory: keep freed memory for the next request (header only)

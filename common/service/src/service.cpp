@@ -9,6 +9,7 @@
 
 #include "seampath/http/server.hpp"
 #include "seampath/json/schema.hpp"
+#include "seampath/memory/keep_freed_memory.hpp"
 #include "seampath/service/json_request.hpp"
 #include "seampath/service/token_file.hpp"
 
@@ -92,6 +93,7 @@ int run_service(int argc, char** argv, const ServiceSpec& spec) {
     ("drain-timeout-ms", po::value<unsigned>()->default_value(30'000), "time for in-flight requests at shutdown")
     ("access-log", po::value<bool>()->default_value(true), "one JSON line per request on stderr")
     ("log-level", po::value<std::string>()->default_value("info"), "trace, debug, info, warn, error")
+    ("keep-freed-mib", po::value<std::size_t>()->default_value(1024), "freed heap memory kept for the next request instead of returned to the kernel (page faults are dear); 0 = the C library's default")
     ("tokens", po::value<std::string>()->default_value(""), "comma-separated bearer tokens; empty = open API")
     ("tokens-file", po::value<std::string>()->default_value(""), "bearer tokens with roles (operator, viewer): JSON {token: role} or lines 'token role'");
   // clang-format on
@@ -119,6 +121,8 @@ int run_service(int argc, char** argv, const ServiceSpec& spec) {
   }
 
   setup_logging(spec.name, vm["log-level"].as<std::string>());
+  if (!memory::keep_freed_memory(vm["keep-freed-mib"].as<std::size_t>() << 20))
+    spdlog::warn("the C library refused the allocator policy (--keep-freed-mib); freed memory goes back to the kernel");
   http::ServerConfig config;
   config.bind = vm["bind"].as<std::string>();
   config.port = vm["port"].as<std::uint16_t>();

@@ -8,7 +8,9 @@
 // other builds the minimum is the least disturbed figure. "cpu ms" is the process CPU time of
 // that run (all threads), steadier than wall time under load.
 //   bench_registration_icp [--quick] [--data DIR] [--repeat N] [--only SUBSTRING] [--scene bunny|tee]
-//                          [--threads 1|2] [--budgets 1,5,10]
+//                          [--threads 1|2] [--budgets 1,5,10] [--keep-freed-mib N]
+// The process keeps freed memory (as the services do, --keep-freed-mib, default 1024; 0: glibc's
+// default) for every peer alike: fresh pages cost ~15 µs each to fault in on these VMs.
 #include <algorithm>
 #include <ctime>
 #include <cstdio>
@@ -19,6 +21,7 @@
 
 #include "bench_scenes.hpp"
 #include "icp_peers.hpp"
+#include "seampath/memory/keep_freed_memory.hpp"
 
 namespace seampath::bench {
 std::vector<IcpPeer> pcl_icp_peers();
@@ -99,6 +102,7 @@ int main(int argc, char** argv) {
   int repeat = 1;
   std::string only, scene;
   std::vector<int> budgets;
+  std::size_t keep_freed_mib = 1024;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--quick")) quick = true;
     else if (!std::strcmp(argv[i], "--data") && i + 1 < argc) data = argv[++i];
@@ -106,10 +110,13 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
     else if (!std::strcmp(argv[i], "--scene") && i + 1 < argc) scene = argv[++i];
     else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) only_threads = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--keep-freed-mib") && i + 1 < argc) keep_freed_mib = std::strtoull(argv[++i], nullptr, 10);
     else if (!std::strcmp(argv[i], "--budgets") && i + 1 < argc) {
       for (char* t = std::strtok(argv[++i], ","); t; t = std::strtok(nullptr, ",")) budgets.push_back(std::atoi(t));
     }
   }
+  seampath::memory::keep_freed_memory(keep_freed_mib << 20);
+  std::printf("allocator: freed memory kept up to %zu MiB (all peers)\n", keep_freed_mib);
   std::vector<IcpPeer> all = seampath_icp_peers();
   for (auto& p : pcl_icp_peers()) all.push_back(p);
 #ifdef SEAMPATH_BENCH_OPEN3D

@@ -29,6 +29,7 @@ tl::expected<void, Error> validate_options(const IcpOptions& o) {
   if (!(o.kernel_scale_mm >= 0) || !(o.min_kernel_scale_mm > 0)) return bad("kernel_scale_mm", "must be >= 0 (min > 0)");
   if (!(o.rotation_epsilon_deg >= 0) || !(o.translation_epsilon_mm >= 0) || !(o.relative_rmse_epsilon >= 0))
     return bad("epsilon", "convergence thresholds must be >= 0");
+  if (!(o.coarse_step_mm >= 0)) return bad("coarse_step_mm", "must be >= 0");
   return {};
 }
 
@@ -72,6 +73,27 @@ tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, 
     if (normals) nrm[i] = cad_sample.normals[order[i]].normalized();
   }
 
+  // The coarse subsample (IcpOptions::coarse_stride) and the sample's size for its step test.
+  const std::size_t stride = std::max<std::size_t>(options.coarse_stride, 1);
+  bool coarse = stride > 1 && pts.size() / stride >= options.coarse_min_points;
+  std::vector<geom::Vec3> coarse_pts, coarse_nrm;
+  geom::Vec3 centre = geom::Vec3::Zero();
+  double radius = 0;
+  if (coarse) {
+    for (std::size_t i = 0; i < pts.size(); i += stride) {
+      coarse_pts.push_back(pts[i]);
+      if (normals) coarse_nrm.push_back(nrm[i]);
+    }
+    for (const auto& p : pts) centre += p;
+    centre /= static_cast<double>(pts.size());
+    for (const auto& p : pts) radius += (p - centre).squaredNorm();
+    radius = std::sqrt(radius / static_cast<double>(pts.size()));
+  }
+
+  // Each point's nearest scan point at the last pass, the next pass's hint (ScanSurface::closest);
+  // the whole sample's start from its coarse neighbour's.
+  std::vector<std::size_t> hints(pts.size(), ScanSurface::kNoHint), coarse_hints(coarse_pts.size(), ScanSurface::kNoHint);
+
   IcpResult res;
   res.timing.setup_ms = ms_since(t0);
   Eigen::Isometry3d T = T_init;
@@ -81,7 +103,8 @@ tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, 
   bool stopped = false;
   for (int it = 0; it < options.max_iterations && !stopped; ++it) {
     auto tc = Clock::now();
-    detail::find_correspondences(pts, nrm, T, scan, gate, options.threads, c);
+    detail::find_correspondences(coarse ? coarse_pts : pts, coarse ? coarse_nrm : nrm, T, scan, gate, options.threads, c,
+                                 coarse ? &coarse_hints : &hints);
     res.timing.correspondences_ms += ms_since(tc);
     if (c.count == 0) {
       res.stop = StopReason::no_overlap;
@@ -89,7 +112,7 @@ tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, 
       break;
     }
     const double rmse = detail::rmse_of(c);
-    if (prev_rmse >= 0 && std::abs(prev_rmse - rmse) <= options.relative_rmse_epsilon * prev_rmse) {
+    if (!coarse && prev_rmse >= 0 && std::abs(prev_rmse - rmse) <= options.relative_rmse_epsilon * prev_rmse) {
       res.stop = StopReason::rmse_converged;
       stopped = true;
       break;
@@ -112,10 +135,20 @@ tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, 
       stopped = true;
       break;
     }
+    const geom::Vec3 moved_centre = T * centre;
     T = *step * T;
     T.makeAffine();
     ++res.iterations;
     const double angle = Eigen::AngleAxisd(step->linear()).angle() * 180.0 / std::numbers::pi;
+    if (coarse) {
+      ++res.coarse_iterations;
+      const double moved = (*step * moved_centre - moved_centre).norm() + angle * std::numbers::pi / 180 * radius;
+      if (moved < options.coarse_step_mm || 2 * res.coarse_iterations >= options.max_iterations) {
+        coarse = false, prev_rmse = -1;
+        for (std::size_t i = 0; i < pts.size(); ++i) hints[i] = coarse_hints[i / stride];
+      }
+      continue;  // the stop tests judge steps of the whole sample
+    }
     if (angle < options.rotation_epsilon_deg && step->translation().norm() < options.translation_epsilon_mm) {
       res.stop = StopReason::transform_converged;
       stopped = true;
@@ -128,8 +161,10 @@ tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, 
   res.T_scan_cad = T;
   res.converged = res.stop == StopReason::transform_converged || res.stop == StopReason::rmse_converged;
 
+  if (coarse)  // the budget ended in the coarse stage
+    for (std::size_t i = 0; i < pts.size(); ++i) hints[i] = coarse_hints[i / stride];
   const auto tc = Clock::now();
-  detail::find_correspondences(pts, nrm, T, scan, gate, options.threads, c);
+  detail::find_correspondences(pts, nrm, T, scan, gate, options.threads, c, &hints);
   res.timing.correspondences_ms += ms_since(tc);
   res.correspondences = c.count;
   res.fitness = static_cast<double>(c.count) / static_cast<double>(pts.size());

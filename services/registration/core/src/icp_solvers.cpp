@@ -2,6 +2,7 @@
 // so that the 6×6 systems are well scaled; sums run in parallel chunks and are added in chunk
 // order (deterministic for a given thread count).
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
@@ -43,11 +44,28 @@ struct Centroids {
     return *this;
   }
 };
+// Σ w·J·Jᵀ (its 21 upper entries, row by row) and Σ w·r·J: plain multiply-adds the compiler
+// unrolls; Eigen's selfadjoint rankUpdate took ~40 ns a pair, 4 ms an iteration at 100k pairs.
 struct Normal6 {
-  Mat6 A = Mat6::Zero();
+  std::array<double, 21> upper{};
   Vec6 b = Vec6::Zero();
+  void add(const Vec6& J, double w, double r) {
+    const Vec6 wJ = w * J;
+    int k = 0;
+    for (int i = 0; i < 6; ++i)
+      for (int j = i; j < 6; ++j) upper[static_cast<std::size_t>(k++)] += wJ(i) * J(j);
+    b += r * wJ;
+  }
+  [[nodiscard]] Mat6 A() const {
+    Mat6 m;
+    int k = 0;
+    for (int i = 0; i < 6; ++i)
+      for (int j = i; j < 6; ++j) m(i, j) = m(j, i) = upper[static_cast<std::size_t>(k++)];
+    return m;
+  }
   Normal6& operator+=(const Normal6& o) {
-    A += o.A, b += o.b;
+    for (std::size_t k = 0; k < upper.size(); ++k) upper[k] += o.upper[k];
+    b += o.b;
     return *this;
   }
 };
@@ -76,7 +94,7 @@ constexpr double kNullRatio = 1e-3;
 std::optional<Vec6> solve6(const Normal6& s, double length_mm, double null_ratio) {
   Vec6 scale;
   scale << Vec3::Constant(1 / length_mm), Vec3::Ones();
-  const Mat6 A = scale.asDiagonal() * s.A * scale.asDiagonal();
+  const Mat6 A = scale.asDiagonal() * s.A() * scale.asDiagonal();
   const Vec6 b = scale.asDiagonal() * s.b;
   const Eigen::SelfAdjointEigenSolver<Mat6> eig(A);
   if (eig.info() != Eigen::Success) return std::nullopt;
@@ -124,13 +142,9 @@ std::optional<Vec6> solve_linearised(const Correspondences& c, const Vec3& centr
   const Normal6 s = reduce<Normal6>(c, threads, [&](Normal6& a, std::size_t i) {
     Vec6 J;
     double r = 0;
-    if (!row(i, J, r)) return;
-    a.A.selfadjointView<Eigen::Upper>().rankUpdate(J, c.w[i]);
-    a.b += c.w[i] * r * J;
+    if (row(i, J, r)) a.add(J, c.w[i], r);
   });
-  Normal6 full = s;
-  full.A = s.A.selfadjointView<Eigen::Upper>();
-  return solve6(full, length_scale(c, centre), null_ratio);
+  return solve6(s, length_scale(c, centre), null_ratio);
 }
 
 // Linearised n_q·(R·p + t − q) with R ≈ I + [a]×, about c: J = [(p − c)×n; n].

@@ -13,6 +13,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "surface_impl.hpp"
+#include "surfels.hpp"
 #include "validation.hpp"
 
 namespace seampath::registration {
@@ -24,7 +25,7 @@ using geom::Vec3;
 // (one stripe of a stripe scan) and their "plane" is any plane through that line: its normal
 // would be set by the noise. A planar patch, even of an anisotropic grid, gives 0.3–1.
 constexpr double kLineRatio = 0.05;
-constexpr std::size_t kSpacingSamples = 4096;
+constexpr std::size_t kSpacingSamples = 1024;  // the median of 1024 is within ~3 % of the whole's
 constexpr std::size_t kMaxCandidates = 16;
 constexpr std::size_t kMaxPlaneK = 64;
 constexpr double kSameSurfaceCos = 0.985;  // normals within ~10°: the same surface
@@ -33,8 +34,8 @@ constexpr std::size_t kLeafSize = 10;
 // Below this many points one tree (the split and the second thread are not worth it).
 constexpr std::size_t kSplitBuildMin = 100000;
 
-void build_tree(ScanSurface::Impl& s) {
-  s.bounds = s.cloud.bbox();
+void build_tree(ScanSurface::Impl& s, const geom::Aabb& bounds) {
+  s.bounds = bounds;
   s.origin = s.bounds.center();
   const std::size_t n = s.cloud.points.size();
   s.fpoints.resize(n);
@@ -93,6 +94,12 @@ void prepare_planes(ScanSurface::Impl& s, const ScanSurfaceOptions& o) {
   }
   s.planes.reset(planes);
   s.state.reset(state);
+  if (s.cloud.has_normals() && n < std::numeric_limits<std::uint32_t>::max()) {
+    s.wide = std::min(ScanSurface::Impl::kMaxWide, std::min(kMaxPlaneK, 2 * s.plane_k));
+    auto* neighbours = static_cast<std::uint32_t*>(std::malloc(n * s.wide * sizeof(std::uint32_t)));
+    if (!neighbours) throw std::bad_alloc();
+    s.neighbours.reset(neighbours);
+  }
   const std::size_t stride = std::max<std::size_t>(1, n / kSpacingSamples);
   std::vector<double> kth;
   std::vector<std::size_t> idx(s.plane_k);
@@ -131,27 +138,48 @@ void build_mesh_extras(ScanSurface::Impl& s) {
 }  // namespace
 
 tl::expected<ScanSurface, Error> ScanSurface::from_cloud(geom::PointCloud scan, const ScanSurfaceOptions& options) {
-  if (auto ok = detail::validate_points(scan.points, options.min_points, "scan.points"); !ok) return tl::unexpected(ok.error());
+  const auto box = detail::validate_points(scan.points, options.min_points, "scan.points");
+  if (!box) return tl::unexpected(box.error());
   if (!scan.normals.empty() && !scan.has_normals())
     return tl::unexpected(Error{ErrorCode::invalid_options, "scan.normals", "scan.normals must be empty or one per point"});
-  for (std::size_t i = 0; i < scan.normals.size(); ++i)
-    if (!scan.normals[i].allFinite() || scan.normals[i].squaredNorm() == 0)
+  for (std::size_t i = 0; i < scan.normals.size(); ++i) {
+    Vec3& nrm = scan.normals[i];
+    const double length2 = nrm.squaredNorm();
+    if (!nrm.allFinite() || length2 == 0)
       return tl::unexpected(Error{ErrorCode::non_finite, "scan.normals[" + std::to_string(i) + "]",
                                   "non-finite or zero normal scan.normals[" + std::to_string(i) + "]"});
-  for (auto& nrm : scan.normals) nrm.normalize();
+    if (std::abs(length2 - 1) > 1e-12) nrm /= std::sqrt(length2);  // unit ones are left unwritten
+  }
   if (!(options.max_lateral_mm >= 0))
     return tl::unexpected(Error{ErrorCode::invalid_options, "max_lateral_mm", "max_lateral_mm must be >= 0"});
+  if (!(options.surfel_mm >= 0) || !std::isfinite(options.surfel_mm))
+    return tl::unexpected(Error{ErrorCode::invalid_options, "surfel_mm", "surfel_mm must be >= 0"});
+  if (!(options.surfel_points >= 1) || !std::isfinite(options.surfel_points))
+    return tl::unexpected(Error{ErrorCode::invalid_options, "surfel_points", "surfel_points must be >= 1"});
   auto impl = std::make_shared<Impl>();
-  impl->cloud = std::move(scan);
-  build_tree(*impl);
-  prepare_planes(*impl, options);
-  impl->max_lateral = options.max_lateral_mm > 0 ? options.max_lateral_mm : 3 * impl->spacing;
+  const bool dense = options.surfel_min_points > 0 && scan.points.size() >= options.surfel_min_points && scan.has_normals();
+  const double voxel = !dense ? 0.0 : options.surfel_mm > 0 ? options.surfel_mm : detail::surfel_voxel_mm(*box, scan.points, options.surfel_points);
+  if (voxel > 0) {
+    impl->cloud = detail::reduce_to_surfels(scan, *box, voxel, options.threads);
+    impl->input = std::move(scan);
+    impl->surfel_mm = voxel;
+  } else {
+    impl->cloud = std::move(scan);
+  }
   impl->candidates = std::clamp<std::size_t>(options.plane_candidates, 1, std::min(kMaxCandidates, impl->cloud.points.size()));
+  build_tree(*impl, *box);
+  prepare_planes(*impl, options);
+  // Surfels: the border test keeps the scale of the scan's own points (their spacing is the
+  // surfels' × √(surfels / points)), but never below the voxel that a surfel's centre stands for.
+  const double point_spacing = impl->input.points.empty() ? impl->spacing
+      : impl->spacing * std::sqrt(static_cast<double>(impl->cloud.points.size()) / static_cast<double>(impl->input.points.size()));
+  impl->max_lateral = options.max_lateral_mm > 0 ? options.max_lateral_mm : std::max(3 * point_spacing, impl->surfel_mm);
   return ScanSurface(std::move(impl));
 }
 
 tl::expected<ScanSurface, Error> ScanSurface::from_mesh(geom::TriangleMesh mesh, const ScanSurfaceOptions& options) {
-  if (auto ok = detail::validate_points(mesh.vertices, options.min_points, "scan.vertices"); !ok) return tl::unexpected(ok.error());
+  const auto box = detail::validate_points(mesh.vertices, options.min_points, "scan.vertices");
+  if (!box) return tl::unexpected(box.error());
   if (mesh.triangles.empty())
     return tl::unexpected(Error{ErrorCode::invalid_mesh, "scan.triangles", "the scanned mesh has no triangles"});
   if (const auto bad = geom::find_invalid_triangle(mesh))
@@ -162,14 +190,16 @@ tl::expected<ScanSurface, Error> ScanSurface::from_mesh(geom::TriangleMesh mesh,
   auto impl = std::make_shared<Impl>();
   impl->cloud.points = mesh.vertices;
   impl->mesh = std::move(mesh);
-  build_tree(*impl);
+  build_tree(*impl, *box);
   build_mesh_extras(*impl);
   impl->rays = std::make_unique<cad::RayScene>(*impl->mesh);
   impl->max_lateral = options.max_lateral_mm > 0 ? options.max_lateral_mm : 3 * impl->spacing;
   return ScanSurface(std::move(impl));
 }
 
-SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm) const {
+SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm) const { return closest(p, gate_mm, kNoHint); }
+
+SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm, std::size_t hint) const {
   const Impl& s = *impl_;
   SurfaceMatch m;
   if (s.mesh) {
@@ -206,9 +236,39 @@ SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm) const {
     best = std::abs(h);
     m = SurfaceMatch{true, p - h * pl.normal, pl.normal, std::abs(h), i};
   };
-  const std::size_t found = s.knn_within(p, s.candidates, reach, idx, d2);
+  // A hint whose flat plane reaches past twice p's distance from it: every point nearer to p
+  // lies among its wide neighbours, so the nearest point comes from them, not from the tree.
+  if (hint < s.cloud.points.size() && s.neighbours) {
+    const ScanSurface::Impl::Plane* h = s.computed_plane(hint);
+    const double dh = h ? (p - s.cloud.points[hint]).norm() : 0.0;
+    if (h && h->flat && 2 * dh < static_cast<double>(h->reach)) {
+      std::size_t q0 = hint;
+      double q0_d2 = dh * dh;
+      const std::uint32_t* nb = &s.neighbours[hint * s.wide];
+      for (std::size_t j = 0; j < h->wide_count; ++j) {
+        const double dj = (p - s.cloud.points[nb[j]]).squaredNorm();
+        if (dj < q0_d2) q0_d2 = dj, q0 = nb[j];
+      }
+      const double d0 = std::sqrt(q0_d2);
+      if (d0 > gate_mm + s.max_lateral) return m;
+      const ScanSurface::Impl::Plane near_plane = s.plane(q0);
+      if (near_plane.flat && 2 * d0 + static_cast<double>(near_plane.others) < static_cast<double>(near_plane.reach)) {
+        offer(q0, near_plane);
+        return m;
+      }
+    }
+  }
+  // The nearest point alone first: near the surface its plane usually decides (see Plane::others).
+  std::size_t found = s.knn_within(p, 1, reach, idx, d2);
   if (found == 0 || std::sqrt(d2[0]) > gate_mm + s.max_lateral) return m;
-  const ScanSurface::Impl::Plane first = s.plane(idx[0]);
+  ScanSurface::Impl::Plane first = s.plane(idx[0]);
+  if (first.flat && 2 * std::sqrt(d2[0]) + static_cast<double>(first.others) < static_cast<double>(first.reach)) {
+    offer(idx[0], first);
+    return m;
+  }
+  const std::size_t nearest = idx[0];
+  found = s.knn_within(p, s.candidates, reach, idx, d2);
+  if (idx[0] != nearest) first = s.plane(idx[0]);  // a tie, resolved otherwise by the wider search
   // Fast path (scan with normals): when the nearest point's k-neighbourhood holds one surface
   // only and every other candidate lies inside it (closer to the nearest point than its k-th
   // neighbour), no candidate can be on another surface: the loop below would skip them all.
@@ -236,15 +296,17 @@ SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm) const {
   return SurfaceMatch{true, s.cloud.points[idx[0]], first.normal, std::sqrt(d2[0]), idx[0]};
 }
 
-ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i) const {
+ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i, std::uint32_t* wide_indices) const {
   Plane pl;
   std::size_t idx[kMaxPlaneK];
   double d2[kMaxPlaneK];
   // The k nearest, searched within 2 × the median k-th-neighbour distance first (the walk then
   // prunes early), the whole tree where that holds fewer than k: the same k points either way.
   auto nearest = [&](std::size_t k) {
-    if (spacing > 0 && k == plane_k) {
-      const std::size_t found = knn_within(cloud.points[i], k, 2 * spacing, idx, d2);
+    if (spacing > 0 && k <= 2 * plane_k) {
+      // The k-th neighbour lies near √(k / plane_k) × the spacing on a surface.
+      const double radius = 2 * spacing * std::sqrt(static_cast<double>(k) / static_cast<double>(plane_k));
+      const std::size_t found = knn_within(cloud.points[i], k, radius, idx, d2);
       if (found == k) return found;
     }
     return knn(cloud.points[i], k, idx, d2);
@@ -252,15 +314,23 @@ ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i) const {
   if (cloud.has_normals()) {
     // The scan's own normals win where it has them (an organised or stripe scan's come from its
     // image grid): the plane is the centroid of the k nearest and the point's normal; no PCA.
-    const std::size_t found = nearest(plane_k);
+    // The centroid of the neighbours on this point's surface only (normals within ~10°): near
+    // an edge the other face's points would pull it off this face.
+    // The one-surface test (flat, reach) looks twice as far, 2k neighbours: the wider the
+    // reach, the more queries the nearest point alone decides (see Plane::others).
+    const std::size_t found = nearest(wide);
     const Vec3& n = cloud.normals[i];
     pl.centre = Vec3::Zero();
-    bool flat = found == plane_k;
+    std::size_t same = 0, same_wide = 0;
     for (std::size_t j = 0; j < found; ++j) {
+      if (std::abs(cloud.normals[idx[j]].dot(n)) <= kSameSurfaceCos) continue;
+      ++same_wide;
+      if (j >= plane_k) continue;
       pl.centre += cloud.points[idx[j]];
-      flat = flat && std::abs(cloud.normals[idx[j]].dot(n)) > kSameSurfaceCos;
+      ++same;
     }
-    pl.centre /= static_cast<double>(found);
+    const bool flat = found == wide && same_wide == found;
+    pl.centre = same > 0 ? Vec3(pl.centre / static_cast<double>(same)) : cloud.points[i];
     pl.normal = n;
     pl.ok = true;
     if (flat) {
@@ -270,6 +340,11 @@ ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i) const {
       for (std::size_t j = 0; j < found; ++j) reach2 = std::max(reach2, d2[j]);
       pl.reach = static_cast<float>(0.99 * std::sqrt(reach2));
       pl.flat = pl.reach > 0;
+      if (candidates >= 1 && candidates <= found) pl.others = static_cast<float>(1.01 * std::sqrt(d2[candidates - 1]));
+      if (neighbours) {
+        for (std::size_t j = 0; j < found; ++j) wide_indices[j] = static_cast<std::uint32_t>(idx[j]);
+        pl.wide_count = static_cast<std::uint8_t>(found);
+      }
     }
     return pl;
   }
@@ -293,7 +368,9 @@ ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i) const {
   return pl;
 }
 
-const geom::PointCloud& ScanSurface::cloud() const { return impl_->cloud; }
+const geom::PointCloud& ScanSurface::cloud() const { return impl_->input.points.empty() ? impl_->cloud : impl_->input; }
+std::size_t ScanSurface::surfel_count() const { return impl_->input.points.empty() ? 0 : impl_->cloud.points.size(); }
+double ScanSurface::surfel_mm() const { return impl_->surfel_mm; }
 bool ScanSurface::has_mesh() const { return impl_->mesh.has_value(); }
 const geom::Aabb& ScanSurface::bounds() const { return impl_->bounds; }
 double ScanSurface::spacing_mm() const { return impl_->spacing; }

@@ -82,7 +82,9 @@ MeshClosest closest_on_mesh(const ScanSurface::Impl& s, const geom::Vec3& p, dou
 }  // namespace detail
 
 struct ScanSurface::Impl {
-  geom::PointCloud cloud;                  // scan points (mesh vertices)
+  geom::PointCloud cloud;                  // points in use: scan points (mesh vertices), or surfels
+  geom::PointCloud input;                  // the scan as given, where cloud holds its surfels
+  double surfel_mm = 0;                    // their voxel edge (0: no surfels)
   std::optional<geom::TriangleMesh> mesh;  // with face normals
   std::unique_ptr<cad::RayScene> rays;     // mesh only
   geom::Vec3 origin = geom::Vec3::Zero();  // the tree's points are (p − origin) in float
@@ -168,21 +170,36 @@ struct ScanSurface::Impl {
     // distance, so any scan point closer than it is one of the k (see ScanSurface::closest).
     bool flat = false;
     float reach = 0;
+    // flat only: an upper bound of the distance to its (candidates − 1)-th nearest other point.
+    // Every one of a query's `candidates` nearest points then lies within 2·d₀ + others of it
+    // (d₀: the query's distance to it), so when that is below reach the one nearest point decides
+    // the query with the others never searched for (same result as searching them).
+    float others = std::numeric_limits<float>::infinity();
+    std::uint8_t wide_count = 0;  // flat only: its wide neighbours stored in `neighbours`
   };
   // Computed on first use and cached: a query touches only the scan points near the CAD sample,
   // so a 1M-point scan does not pay for a million PCAs up front. Race-free: the thread that
   // claims state 0 → 1 stores and publishes (→ 2); others compute their own identical copy.
   [[nodiscard]] Plane plane(std::size_t i) const {
     if (state[i].load(std::memory_order_acquire) == 2) return planes[i];
-    const Plane p = compute_plane(i);
+    std::uint32_t wide_indices[kMaxWide];
+    const Plane p = compute_plane(i, wide_indices);
     std::uint8_t expected = 0;
     if (state[i].compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) {
       std::memcpy(static_cast<void*>(&planes[i]), &p, sizeof(Plane));
+      if (p.wide_count > 0) std::memcpy(&neighbours[i * wide], wide_indices, p.wide_count * sizeof(std::uint32_t));
       state[i].store(2, std::memory_order_release);
     }
     return p;
   }
-  [[nodiscard]] Plane compute_plane(std::size_t i) const;
+  // The plane if already computed (published), else nullptr.
+  [[nodiscard]] const Plane* computed_plane(std::size_t i) const {
+    return state[i].load(std::memory_order_acquire) == 2 ? &planes[i] : nullptr;
+  }
+  // wide_indices: the flat plane's wide neighbours (wide_count of them), nearest first.
+  [[nodiscard]] Plane compute_plane(std::size_t i, std::uint32_t* wide_indices) const;
+  static constexpr std::size_t kMaxWide = 32;
+  std::size_t wide = 0;  // neighbours per point in the one-surface test (2 plane_k, ≤ kMaxWide)
   // Raw, uninitialised storage (calloc / malloc): the pages of a big scan's planes and states are
   // faulted in only where a query touches them, not all at build (page faults dominated the
   // build of a 160k-point scan under this VM). A slot is written once, before its state is 2.
@@ -192,6 +209,10 @@ struct ScanSurface::Impl {
   static_assert(sizeof(std::atomic<std::uint8_t>) == 1 && std::atomic<std::uint8_t>::is_always_lock_free);
   std::unique_ptr<Plane[], FreeDeleter> planes;
   std::unique_ptr<std::atomic<std::uint8_t>[], FreeDeleter> state;  // zero pages from calloc
+  // Scan with normals: a flat plane's wide neighbours (wide slots per point, written once with
+  // its plane): a query hinted with a point whose plane it lies well inside finds its nearest
+  // point among them (ScanSurface::closest with a hint) instead of in the tree.
+  std::unique_ptr<std::uint32_t[], FreeDeleter> neighbours;
   std::size_t plane_k = 10;
   geom::Aabb bounds;
   double spacing = 0;

@@ -41,18 +41,21 @@ std::array<double, 2> pose_difference(const Eigen::Isometry3d& A, const Eigen::I
 
 namespace detail {
 
-tl::expected<void, Error> validate_points(const std::vector<geom::Vec3>& pts, std::size_t min_points,
-                                          const std::string& field) {
+tl::expected<geom::Aabb, Error> validate_points(const std::vector<geom::Vec3>& pts, std::size_t min_points,
+                                                const std::string& field) {
   if (pts.empty()) return tl::unexpected(Error{ErrorCode::empty_input, field, field + " is empty"});
   if (pts.size() < min_points)
     return tl::unexpected(Error{ErrorCode::too_few_points, field,
                                 field + " has " + std::to_string(pts.size()) + " points, fewer than " +
                                     std::to_string(min_points)});
-  for (std::size_t i = 0; i < pts.size(); ++i)
+  geom::Aabb box;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
     if (!pts[i].allFinite())
       return tl::unexpected(Error{ErrorCode::non_finite, field + "[" + std::to_string(i) + "]",
                                   "non-finite coordinate in " + field + "[" + std::to_string(i) + "]"});
-  return {};
+    box.min = box.min.cwiseMin(pts[i]), box.max = box.max.cwiseMax(pts[i]);
+  }
+  return box;
 }
 
 tl::expected<void, Error> validate_units(const geom::Aabb& cad, const geom::Aabb& scan, double limit) {

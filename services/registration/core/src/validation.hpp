@@ -10,8 +10,9 @@
 namespace seampath::registration::detail {
 
 // empty_input, too_few_points, non_finite (field names the point: "cad_sample.points[12]").
-tl::expected<void, Error> validate_points(const std::vector<geom::Vec3>& pts, std::size_t min_points,
-                                          const std::string& field);
+// The points' bounding box, found in the same pass (a 1M-point scan is 24 MB: passes cost).
+tl::expected<geom::Aabb, Error> validate_points(const std::vector<geom::Vec3>& pts, std::size_t min_points,
+                                                const std::string& field);
 // unit_mismatch when the diagonals differ by ≥ limit either way.
 tl::expected<void, Error> validate_units(const geom::Aabb& cad, const geom::Aabb& scan, double limit);
 

@@ -49,6 +49,15 @@ struct IcpOptions {
   // pose keeps its initial value (the nominal placement) along the weak ones instead of drifting
   // with noise and borders. Off by default.
   bool freeze_weak_directions = false;
+  // Coarse to fine: while a step still moves the sample by more than coarse_step_mm (its
+  // centroid's shift + the angle × its RMS radius), iterate on every coarse_stride-th point of the
+  // spatially sorted sample (a uniform subsample): far from the optimum the pose does not need
+  // every point, and those iterations are the dearest (queries far from the surface). Then the
+  // whole sample, and the stop tests above. 1 = off; also off below coarse_min_points points in
+  // the subsample. At most half the iteration budget goes to the coarse stage.
+  std::size_t coarse_stride = 8;
+  std::size_t coarse_min_points = 4000;
+  double coarse_step_mm = 0.1;
   unsigned threads = 0;                // 0 = one per core
 };
 
@@ -90,7 +99,8 @@ struct IcpTiming {
 struct IcpResult {
   Eigen::Isometry3d T_scan_cad = Eigen::Isometry3d::Identity();
   bool converged = false;    // transform_converged or rmse_converged
-  int iterations = 0;        // updates applied
+  int iterations = 0;        // updates applied (coarse ones included)
+  int coarse_iterations = 0; // of those, on the coarse subsample
   StopReason stop = StopReason::max_iterations;
   std::string stop_message;
   std::size_t correspondences = 0;  // at the final pose, within the gate

@@ -27,6 +27,14 @@ struct ScanSurfaceOptions {
   // scanned area, or across a hole) is not a match. 0: auto = 3 × the median distance from a
   // scan point to its k-th neighbour (about 1.5 stripe gaps on a stripe scan of k points/stripe).
   double max_lateral_mm = 0;
+  // A dense cloud with normals (at least this many points; 0: never) is reduced to surfels, one
+  // per (voxel, surface): the mean point and normal of its points there (a face's normals within
+  // ~40° share one; an edge keeps one per face). Queries, planes and the k-d tree then work on ~8×
+  // fewer points; each surfel is the plane of its points, noise averaged. Below it, the points.
+  std::size_t surfel_min_points = 250000;
+  double surfel_points = 8;  // scan points per surfel, which sets the voxel (auto)
+  double surfel_mm = 0;      // voxel edge, mm; 0: auto from surfel_points and the scan's density
+  unsigned threads = 0;      // for the build (0: one per core)
 };
 
 struct SurfaceMatch {
@@ -54,14 +62,21 @@ class ScanSurface {
 
   // Closest point of the scanned surface within gate_mm of p.
   [[nodiscard]] SurfaceMatch closest(const geom::Vec3& p, double gate_mm) const;
+  // The same, with a hint: the `nearest` of an earlier match close to p (the same sample point's
+  // at the last ICP iteration). Only a shortcut: the match is the one without the hint (up to
+  // ties between equidistant scan points); near the surface it skips the k-d tree.
+  static constexpr std::size_t kNoHint = static_cast<std::size_t>(-1);
+  [[nodiscard]] SurfaceMatch closest(const geom::Vec3& p, double gate_mm, std::size_t hint) const;
   // The nearest crossing of the line p + t·d (d unit, |t| ≤ search_mm, both directions) with the
   // surface: the mesh's triangles, or the plane fitted to the scan points around the line.
   [[nodiscard]] LineHit intersect_line(const geom::Vec3& p, const geom::Vec3& d, double search_mm) const;
 
-  [[nodiscard]] const geom::PointCloud& cloud() const;   // scan points (mesh vertices), mm
+  [[nodiscard]] const geom::PointCloud& cloud() const;   // scan points (mesh vertices) as given, mm
+  [[nodiscard]] std::size_t surfel_count() const;        // 0: the points are used as they are
+  [[nodiscard]] double surfel_mm() const;                // the voxel edge in use (0: no surfels)
   [[nodiscard]] bool has_mesh() const;
   [[nodiscard]] const geom::Aabb& bounds() const;
-  [[nodiscard]] double spacing_mm() const;      // median k-th-neighbour distance (see max_lateral_mm)
+  [[nodiscard]] double spacing_mm() const;      // median k-th-neighbour distance of the points (or surfels) in use
   [[nodiscard]] double max_lateral_mm() const;  // the value in use
 
   struct Impl;
