@@ -3,6 +3,8 @@
 // the goal: the ScanSurface (k-d tree, local planes on first use) is built over the 1 M scan
 // points and the 500 k model (CAD sample) points are measured against it, as POST /v1/verify does.
 // The reverse (a surface over the 500 k model, 1 M scan points as queries) is printed beside it.
+// The process keeps freed memory as the services do (--keep-freed-mib, default 1024): each run
+// after the first reuses mapped pages instead of faulting in fresh ones (~15 µs a page here).
 //   bench_registration_rmse [repeats = 3]
 #include <algorithm>
 #include <chrono>
@@ -13,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "seampath/memory/keep_freed_memory.hpp"
 #include "seampath/registration/residuals.hpp"
 #include "seampath/registration/scan_surface.hpp"
 
@@ -100,12 +103,17 @@ void report(const char* name, const geom::PointCloud& surface_cloud, const geom:
 
 int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+  seampath::memory::keep_freed_memory(std::size_t{1024} << 20);
   std::mt19937_64 rng(5);
   const geom::PointCloud scan = organised_scan(1000, rng);  // 1,000,000 points, 0.5 mm grid
   const geom::PointCloud model = model_sample(500'000, rng);
   report("the method's direction (model points, random order, vs the scanned surface)", scan, model, repeats);
   report("same, model points in 5 mm strips (a sample written surface patch by patch)", scan, in_strips(model), repeats);
   report("reverse (scan points vs a surface over the model)", model, scan, repeats);
-  std::printf("expected RMSE ≈ 0.05 mm (the scan noise σ); issue goal: total ≤ 300 ms on 2 threads\n");
+  // A dense scan (≥ 250k points) is measured through its surfels (~16 points each, noise averaged),
+  // so exact model points read well below the scan's σ; the reverse measures noisy scan points
+  // against exact model surfels, so it reads σ itself.
+  std::printf("expected RMSE: < 0.05 mm against the scan's surfels (its noise averaged), ≈ 0.05 mm (σ) in reverse; "
+              "issue goal: total ≤ 300 ms on 2 threads\n");
   return 0;
 }

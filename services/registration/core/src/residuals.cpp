@@ -48,11 +48,16 @@ tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::
   // the same local planes (a randomly ordered 500k-point sample against a 1M-point scan: 4.3 s
   // in input order). Results go back to the input order.
   const std::vector<std::size_t> order = detail::spatial_order(points);
+  // Each query is hinted with the last match's nearest scan point (ScanSurface::closest): in
+  // Morton order that is usually a neighbour's, so most queries skip the k-d tree.
   detail::parallel_chunks(points.size(), options.threads, [&](unsigned, std::size_t b, std::size_t e) {
+    std::size_t hint = ScanSurface::kNoHint;
     for (std::size_t k = b; k < e; ++k) {
       const std::size_t i = order[k];
-      const SurfaceMatch m = scan.closest(T_scan_cad * points[i], options.gate_mm);
-      if (m.found) r.distance_mm[i] = m.distance_mm;
+      const SurfaceMatch m = scan.closest(T_scan_cad * points[i], options.gate_mm, hint);
+      if (!m.found) continue;
+      r.distance_mm[i] = m.distance_mm;
+      hint = m.nearest;
     }
   });
   for (const double x : r.distance_mm) (std::isnan(x) ? r.excluded : r.used)++;

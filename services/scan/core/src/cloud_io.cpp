@@ -10,7 +10,8 @@ namespace {
 bool starts_with_word(std::string_view s, std::string_view w) { return s.substr(0, w.size()) == w; }
 
 // Drops non-finite points, scales to mm, and keeps normals only if all kept ones are usable;
-// an organised cloud's grid maps each cell to its kept point (or −1).
+// an organised cloud's grid maps each cell to its kept point (or −1). In place: the raw arrays
+// become the result (a 1M-point cloud is 48 MB: a second copy cost more than the parse).
 tl::expected<CloudRead, CloudError> finish(detail::RawCloud raw, CloudFormat format,
                                            double mm_per_unit) {
   CloudRead out;
@@ -18,29 +19,35 @@ tl::expected<CloudRead, CloudError> finish(detail::RawCloud raw, CloudFormat for
   out.declared_points = raw.declared;
   const bool has_normals = !raw.normals.empty() && raw.normals.size() == raw.points.size();
   bool normals_ok = has_normals;
-  out.cloud.points.reserve(raw.points.size());
-  if (has_normals) out.cloud.normals.reserve(raw.points.size());
+  std::vector<geom::Vec3>& points = out.cloud.points;
+  std::vector<geom::Vec3>& normals = out.cloud.normals;
+  points = std::move(raw.points);
+  if (has_normals) normals = std::move(raw.normals);
   if (raw.grid_height > 0) {
     out.grid = OrganisedGrid{raw.grid_width, raw.grid_height, {}};
-    out.grid->cells.reserve(raw.points.size());
+    out.grid->cells.reserve(points.size());
   }
-  for (std::size_t i = 0; i < raw.points.size(); ++i) {
-    const bool kept = raw.points[i].allFinite();
-    if (out.grid) out.grid->cells.push_back(kept ? std::int32_t(out.cloud.points.size()) : -1);
+  std::size_t kept_count = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const bool kept = points[i].allFinite();
+    if (out.grid) out.grid->cells.push_back(kept ? std::int32_t(kept_count) : -1);
     if (!kept) {
       ++out.dropped_non_finite;
       continue;
     }
-    out.cloud.points.push_back(raw.points[i] * mm_per_unit);
-    if (has_normals) {
-      const geom::Vec3& n = raw.normals[i];
-      const double norm = n.norm();
-      if (!std::isfinite(norm) || norm < 1e-12) normals_ok = false;
-      out.cloud.normals.push_back(normals_ok ? geom::Vec3(n / norm) : geom::Vec3::Zero());
+    points[kept_count] = mm_per_unit == 1.0 ? points[i] : geom::Vec3(points[i] * mm_per_unit);
+    if (normals_ok) {
+      const geom::Vec3 n = normals[i];
+      const double norm2 = n.squaredNorm();
+      if (!std::isfinite(norm2) || norm2 < 1e-24) normals_ok = false;
+      else normals[kept_count] = std::abs(norm2 - 1) > 1e-12 ? geom::Vec3(n / std::sqrt(norm2)) : n;
     }
+    ++kept_count;
   }
-  if (!normals_ok) out.cloud.normals.clear();
-  if (out.cloud.points.empty()) {
+  points.resize(kept_count);
+  if (normals_ok) normals.resize(kept_count);
+  else normals.clear();
+  if (points.empty()) {
     return tl::unexpected(CloudError{
         CloudErrorKind::no_points,
         "no finite points (" + std::to_string(out.dropped_non_finite) + " non-finite dropped)"});

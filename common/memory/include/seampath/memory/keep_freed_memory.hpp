@@ -5,8 +5,11 @@
 // scan's buffers (~100 MiB, ~25,000 pages) cost ~0.4 s in faults alone when every request maps
 // them anew, which glibc does by default for blocks of ≥ 128 KiB (mmap'ed, unmapped on free).
 // With this policy a block of up to 32 MiB (glibc's largest mmap threshold) comes from the heap,
-// and the heap is trimmed only when more than `bytes` lie free at its top. The cost: the resident
-// size stays near the largest request's peak (per malloc arena, i.e. per busy thread).
+// the heap is trimmed only when more than `bytes` lie free at its top, and every thread shares
+// one arena: with an arena per thread, a request served by another worker than the last found
+// that arena's memory cold (measured: reading a 1M-point scan artifact took 190 ms with the
+// default arenas, 12 ms with one). The costs: the resident size stays near the largest request's
+// peak, and threads share one malloc lock (the services allocate in few, large blocks).
 #include <cstddef>
 #include <limits>
 
@@ -20,7 +23,8 @@ inline constexpr std::size_t kLargestHeapBlock = std::size_t{32} << 20;
 inline bool keep_freed_memory(std::size_t bytes) {
   if (bytes == 0) return true;
   const auto trim = static_cast<int>(std::min<std::size_t>(bytes, std::numeric_limits<int>::max()));
-  return mallopt(M_MMAP_THRESHOLD, static_cast<int>(kLargestHeapBlock)) == 1 && mallopt(M_TRIM_THRESHOLD, trim) == 1;
+  return mallopt(M_MMAP_THRESHOLD, static_cast<int>(kLargestHeapBlock)) == 1 && mallopt(M_TRIM_THRESHOLD, trim) == 1 &&
+         mallopt(M_ARENA_MAX, 1) == 1;
 }
 
 }  // namespace seampath::memory

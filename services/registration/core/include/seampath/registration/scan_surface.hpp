@@ -32,7 +32,7 @@ struct ScanSurfaceOptions {
   // ~40° share one; an edge keeps one per face). Queries, planes and the k-d tree then work on ~8×
   // fewer points; each surfel is the plane of its points, noise averaged. Below it, the points.
   std::size_t surfel_min_points = 250000;
-  double surfel_points = 8;  // scan points per surfel, which sets the voxel (auto)
+  double surfel_points = 16;  // scan points per surfel, which sets the voxel (auto)
   double surfel_mm = 0;      // voxel edge, mm; 0: auto from surfel_points and the scan's density
   unsigned threads = 0;      // for the build (0: one per core)
 };
