@@ -56,6 +56,9 @@ set -euo pipefail
 
 readonly SERVICES=(orchestrator cad scan registration export)
 readonly COMPUTE=(cad scan registration export)
+# Transparent huge pages for glibc's malloc unless the caller set its own tunables (page faults
+# dominate a 1M-point request on small VMs: README, Conventions and decisions).
+export GLIBC_TUNABLES="${GLIBC_TUNABLES:-glibc.malloc.hugetlb=1}"
 readonly HOST=127.0.0.1
 
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

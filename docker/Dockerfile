@@ -93,6 +93,9 @@ WORKDIR /var/lib/seampath
 
 # Listen on all interfaces inside the container (the binaries default to 127.0.0.1).
 ENV SEAMPATH_BIND=0.0.0.0
+# glibc's malloc asks for transparent huge pages (read at process start): a 4 KiB page fault
+# costs ~15 µs on small VMs, a 2 MiB one ~0.3 µs per 4 KiB (README, Conventions and decisions).
+ENV GLIBC_TUNABLES=glibc.malloc.hugetlb=1
 
 # orchestrator, cad, scan, registration, export
 EXPOSE 8080 8081 8082 8083 8084

@@ -10,7 +10,9 @@
 //   bench_registration_icp [--quick] [--data DIR] [--repeat N] [--only SUBSTRING] [--scene bunny|tee]
 //                          [--threads 1|2] [--budgets 1,5,10] [--keep-freed-mib N]
 // The process keeps freed memory (as the services do, --keep-freed-mib, default 1024; 0: glibc's
-// default) for every peer alike: fresh pages cost ~15 µs each to fault in on these VMs.
+// default) for every peer alike: fresh pages cost ~15 µs each to fault in on these VMs. Run it
+// under GLIBC_TUNABLES=glibc.malloc.hugetlb=1 as the services are deployed (README: kept pages
+// go cold when the kernel reclaims idle memory; huge pages make the faults cheap for all).
 #include <algorithm>
 #include <ctime>
 #include <cstdio>

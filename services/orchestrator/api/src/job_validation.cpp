@@ -60,7 +60,9 @@ std::vector<http::FieldProblem> check_job_request(const nlohmann::json& request,
     }
   }
   if (!request.contains("cad") && !any_image) {
-    out.push_back({"/scans", "online mode (no cad) picks on a scanned mesh, which only an image scan gives"});
+    // An organised PCD cloud also gets a mesh, but whether a cloud is organised shows only once
+    // the scan step has read it: an online job is refused here rather than failing mid-way.
+    out.push_back({"/scans", "online mode (no cad) picks on a scanned mesh: give at least one image scan"});
   }
   if (request.contains("cad") && !any_image && !request.contains("view")) {
     out.push_back({"/view", "every scan is a cloud, so the view of the visible CAD surface must be given"});

@@ -42,7 +42,9 @@ struct SurfaceMatch {
   geom::Vec3 point = geom::Vec3::Zero();   // closest surface point (mesh) or foot on the local plane
   geom::Vec3 normal = geom::Vec3::Zero();  // unit surface normal there (sign as the scan's)
   double distance_mm = 0;    // |query − point|
-  std::size_t nearest = 0;   // index of the nearest scan point (or vertex)
+  // Index of the nearest point in use: a scan point (mesh vertex), or on a surfel surface a
+  // surfel (not an index into cloud()); a hint for the next query (closest with a hint).
+  std::size_t nearest = 0;
 };
 
 // A line hit for control points: point = origin + t·direction.
