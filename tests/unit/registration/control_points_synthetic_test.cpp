@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -80,6 +81,39 @@ TEST_P(OffsetPlane, DeviationIsTheOffsetAlongU) {
 }
 
 INSTANTIATE_TEST_SUITE_P(MeshAndCloud, OffsetPlane, ::testing::Values(true, false));
+
+// The same crossing on a dense scan (361k points with normals, so the surface holds surfels of
+// them): the line's crossing is found through the surfels' planes, noise-free to 0.001 mm and
+// at σ = 0.05 mm along the normal to 0.01 mm.
+TEST(OffsetPlaneDense, DeviationIsTheOffsetAlongUThroughSurfels) {
+  const Vec3 p2(3.3, -2.2, 10), u = Vec3(std::sin(std::numbers::pi / 6), 0, -std::cos(std::numbers::pi / 6));
+  const auto cps = frames({{p2, u}}, 40);
+  const Eigen::Isometry3d T = test::make_pose(Vec3(0.2, 1, 0.1), 3, Vec3(4, -6, 2));
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(std::numbers::pi / 6, Vec3::UnitY()).toRotationMatrix();
+  const Vec3 origin = p2 + 1.5 * u;
+  for (const double sigma : {0.0, 0.05}) {
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> noise(0, 1);
+    geom::PointCloud cloud;
+    for (int j = 0; j <= 600; ++j)
+      for (int i = 0; i <= 600; ++i) {
+        const Vec3 n = T.linear() * R * Vec3::UnitZ();
+        cloud.points.push_back(T * (origin + R * Vec3(0.1 * i - 30, 0.1 * j - 30, 0)) + sigma * noise(rng) * n);
+        cloud.normals.push_back(n);
+      }
+    const auto surface = ScanSurface::from_cloud(cloud);
+    ASSERT_TRUE(surface);
+    ASSERT_GT(surface->surfel_count(), 0u);
+    const auto moved = translate_control_points(cps, T, *surface);
+    ASSERT_TRUE(moved) << moved.error().message;
+    const TranslatedControlPoint& c = (*moved)[0];
+    std::printf("dense cloud σ = %.2f (%zu surfels of %.2f mm): deviation %.5f mm\n", sigma, surface->surfel_count(),
+                surface->surfel_mm(), c.deviation_mm);
+    ASSERT_FALSE(c.missed);
+    EXPECT_NEAR(c.deviation_mm, 1.5, sigma > 0 ? 0.01 : 0.001);
+    EXPECT_LT((c.translated - T * origin).norm(), sigma > 0 ? 0.01 : 0.001);
+  }
+}
 
 // Tilt the web plate (box 2: vertices 8–15) by `deg` about its bottom edge on the −y side.
 geom::TriangleMesh tilted_web(double deg) {
