@@ -236,39 +236,34 @@ SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm, std::size_t hin
     best = std::abs(h);
     m = SurfaceMatch{true, p - h * pl.normal, pl.normal, std::abs(h), i};
   };
-  // A hint whose flat plane reaches past twice p's distance from it: every point nearer to p
-  // lies among its wide neighbours, so the nearest point comes from them, not from the tree.
+  // A hint whose plane's wide neighbourhood holds every candidate of p: each of p's c nearest
+  // lies within 2·dh + others of the hint (dh: its distance from p; others: its own (c − 1)-th
+  // nearest other point), so when that is inside its reach the candidates come from its wide
+  // neighbours, not from the tree (the same points; the tree's float order may differ in ties).
+  std::size_t found = 0;
+  bool hinted = false;
   if (hint < s.cloud.points.size() && s.neighbours) {
     const ScanSurface::Impl::Plane* h = s.computed_plane(hint);
-    const double dh = h ? (p - s.cloud.points[hint]).norm() : 0.0;
-    if (h && h->flat && 2 * dh < static_cast<double>(h->reach)) {
-      std::size_t q0 = hint;
-      double q0_d2 = dh * dh;
-      const std::uint32_t* nb = &s.neighbours[hint * s.wide];
-      for (std::size_t j = 0; j < h->wide_count; ++j) {
-        const double dj = (p - s.cloud.points[nb[j]]).squaredNorm();
-        if (dj < q0_d2) q0_d2 = dj, q0 = nb[j];
-      }
-      const double d0 = std::sqrt(q0_d2);
-      if (d0 > gate_mm + s.max_lateral) return m;
-      const ScanSurface::Impl::Plane near_plane = s.plane(q0);
-      if (near_plane.flat && 2 * d0 + static_cast<double>(near_plane.others) < static_cast<double>(near_plane.reach)) {
-        offer(q0, near_plane);
-        return m;
-      }
+    if (h && h->wide_count > 0 &&
+        2 * (p - s.cloud.points[hint]).norm() + static_cast<double>(h->others) < static_cast<double>(h->reach)) {
+      found = s.candidates_from(hint, *h, p, reach, idx, d2);
+      hinted = true;
     }
   }
-  // The nearest point alone first: near the surface its plane usually decides (see Plane::others).
-  std::size_t found = s.knn_within(p, 1, reach, idx, d2);
-  if (found == 0 || std::sqrt(d2[0]) > gate_mm + s.max_lateral) return m;
-  ScanSurface::Impl::Plane first = s.plane(idx[0]);
-  if (first.flat && 2 * std::sqrt(d2[0]) + static_cast<double>(first.others) < static_cast<double>(first.reach)) {
-    offer(idx[0], first);
-    return m;
+  ScanSurface::Impl::Plane first;
+  if (!hinted) {
+    // The nearest point alone first: near the surface its plane usually decides (Plane::others).
+    found = s.knn_within(p, 1, reach, idx, d2);
+    if (found == 0 || std::sqrt(d2[0]) > gate_mm + s.max_lateral) return m;
+    first = s.plane(idx[0]);
+    if (first.flat && 2 * std::sqrt(d2[0]) + static_cast<double>(first.others) < static_cast<double>(first.reach)) {
+      offer(idx[0], first);
+      return m;
+    }
+    found = s.knn_within(p, s.candidates, reach, idx, d2);
   }
-  const std::size_t nearest = idx[0];
-  found = s.knn_within(p, s.candidates, reach, idx, d2);
-  if (idx[0] != nearest) first = s.plane(idx[0]);  // a tie, resolved otherwise by the wider search
+  if (found == 0 || std::sqrt(d2[0]) > gate_mm + s.max_lateral) return m;
+  first = s.plane(idx[0]);
   // Fast path (scan with normals): when the nearest point's k-neighbourhood holds one surface
   // only and every other candidate lies inside it (closer to the nearest point than its k-th
   // neighbour), no candidate can be on another surface: the loop below would skip them all.
@@ -294,6 +289,29 @@ SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm, std::size_t hin
   // Only line-like neighbourhoods (one stripe): the nearest point itself.
   if (d2[0] > gate_mm * gate_mm) return m;
   return SurfaceMatch{true, s.cloud.points[idx[0]], first.normal, std::sqrt(d2[0]), idx[0]};
+}
+
+std::size_t ScanSurface::Impl::candidates_from(std::size_t hint, const Plane& h, const Vec3& p, double radius, std::size_t* idx,
+                                               double* d2) const {
+  // The same radius as knn_within's (padded for the tree's float coordinates).
+  const double r = radius * (1 + 1e-5) + 1e-3;
+  const double r2 = r * r;
+  std::size_t n = 0;
+  auto consider = [&](std::size_t i) {
+    const double d = (p - cloud.points[i]).squaredNorm();
+    if (d > r2 || (n == candidates && d >= d2[n - 1])) return;
+    std::size_t k = n < candidates ? n++ : n - 1;  // insertion into the sorted first `candidates`
+    for (; k > 0 && d2[k - 1] > d; --k) d2[k] = d2[k - 1], idx[k] = idx[k - 1];
+    d2[k] = d, idx[k] = i;
+  };
+  const std::uint32_t* nb = &neighbours[hint * wide];
+  bool has_hint = false;
+  for (std::size_t j = 0; j < h.wide_count; ++j) {
+    has_hint = has_hint || nb[j] == hint;
+    consider(nb[j]);
+  }
+  if (!has_hint) consider(hint);
+  return n;
 }
 
 ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i, std::uint32_t* wide_indices) const {
@@ -333,18 +351,16 @@ ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i, std::ui
     pl.centre = same > 0 ? Vec3(pl.centre / static_cast<double>(same)) : cloud.points[i];
     pl.normal = n;
     pl.ok = true;
-    if (flat) {
-      // Float tree: a point not found may be a rounding closer than the farthest found; a 1 %
-      // margin on the reach covers it.
-      double reach2 = 0;
-      for (std::size_t j = 0; j < found; ++j) reach2 = std::max(reach2, d2[j]);
-      pl.reach = static_cast<float>(0.99 * std::sqrt(reach2));
-      pl.flat = pl.reach > 0;
-      if (candidates >= 1 && candidates <= found) pl.others = static_cast<float>(1.01 * std::sqrt(d2[candidates - 1]));
-      if (neighbours) {
-        for (std::size_t j = 0; j < found; ++j) wide_indices[j] = static_cast<std::uint32_t>(idx[j]);
-        pl.wide_count = static_cast<std::uint8_t>(found);
-      }
+    // Float tree: a point not found may be a rounding closer than the farthest found; a 1 %
+    // margin on the reach covers it. Fewer found than asked: they are the whole scan.
+    double reach2 = 0;
+    for (std::size_t j = 0; j < found; ++j) reach2 = std::max(reach2, d2[j]);
+    pl.reach = found < wide ? std::numeric_limits<float>::infinity() : static_cast<float>(0.99 * std::sqrt(reach2));
+    pl.flat = flat && pl.reach > 0;
+    if (candidates >= 1 && candidates <= found) pl.others = static_cast<float>(1.01 * std::sqrt(d2[candidates - 1]));
+    if (neighbours && pl.reach > 0) {
+      for (std::size_t j = 0; j < found; ++j) wide_indices[j] = static_cast<std::uint32_t>(idx[j]);
+      pl.wide_count = static_cast<std::uint8_t>(found);
     }
     return pl;
   }

@@ -169,13 +169,15 @@ struct ScanSurface::Impl {
     // point's (no other surface among them); reach: a little less than the k-th neighbour's
     // distance, so any scan point closer than it is one of the k (see ScanSurface::closest).
     bool flat = false;
+    // Scan with normals: a little less than the distance to its wide-th neighbour (every point
+    // nearer is one of its wide neighbours; infinite when those are the whole scan).
     float reach = 0;
-    // flat only: an upper bound of the distance to its (candidates − 1)-th nearest other point.
+    // An upper bound of the distance to its (candidates − 1)-th nearest other point.
     // Every one of a query's `candidates` nearest points then lies within 2·d₀ + others of it
     // (d₀: the query's distance to it), so when that is below reach the one nearest point decides
     // the query with the others never searched for (same result as searching them).
     float others = std::numeric_limits<float>::infinity();
-    std::uint8_t wide_count = 0;  // flat only: its wide neighbours stored in `neighbours`
+    std::uint8_t wide_count = 0;  // its wide neighbours stored in `neighbours` (scan with normals)
   };
   // Computed on first use and cached: a query touches only the scan points near the CAD sample,
   // so a 1M-point scan does not pay for a million PCAs up front. Race-free: the thread that
@@ -196,8 +198,12 @@ struct ScanSurface::Impl {
   [[nodiscard]] const Plane* computed_plane(std::size_t i) const {
     return state[i].load(std::memory_order_acquire) == 2 ? &planes[i] : nullptr;
   }
-  // wide_indices: the flat plane's wide neighbours (wide_count of them), nearest first.
+  // wide_indices: the plane's wide neighbours (wide_count of them), nearest first.
   [[nodiscard]] Plane compute_plane(std::size_t i, std::uint32_t* wide_indices) const;
+  // p's `candidates` nearest points within radius, nearest first, taken from the wide
+  // neighbours of `hint` (whose plane h is): the caller has checked that they hold them all.
+  std::size_t candidates_from(std::size_t hint, const Plane& h, const geom::Vec3& p, double radius, std::size_t* idx,
+                              double* d2) const;
   static constexpr std::size_t kMaxWide = 32;
   std::size_t wide = 0;  // neighbours per point in the one-surface test (2 plane_k, ≤ kMaxWide)
   // Raw, uninitialised storage (calloc / malloc): the pages of a big scan's planes and states are
@@ -209,9 +215,9 @@ struct ScanSurface::Impl {
   static_assert(sizeof(std::atomic<std::uint8_t>) == 1 && std::atomic<std::uint8_t>::is_always_lock_free);
   std::unique_ptr<Plane[], FreeDeleter> planes;
   std::unique_ptr<std::atomic<std::uint8_t>[], FreeDeleter> state;  // zero pages from calloc
-  // Scan with normals: a flat plane's wide neighbours (wide slots per point, written once with
-  // its plane): a query hinted with a point whose plane it lies well inside finds its nearest
-  // point among them (ScanSurface::closest with a hint) instead of in the tree.
+  // Scan with normals: each plane's wide neighbours (wide slots per point, written once with
+  // its plane): a query hinted with a point whose neighbourhood holds all its candidates takes
+  // them from there (ScanSurface::closest with a hint) instead of from the tree.
   std::unique_ptr<std::uint32_t[], FreeDeleter> neighbours;
   std::size_t plane_k = 10;
   geom::Aabb bounds;
