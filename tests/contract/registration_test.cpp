@@ -69,6 +69,25 @@ TEST_F(Register, RecoversTheKnownTransformFromAScannedMeshAndCachesTheSurface) {
   EXPECT_FALSE(nlohmann::json::parse(register_scan(request("mesh", again)).body)["inputs"]["scan_cached"]);
 }
 
+TEST_F(Register, ADenseCloudIsMeasuredThroughSurfelsAndTheThresholdIsConfigurable) {
+  // The default threshold (250k points) leaves this 9k-point scan as it is.
+  auto r = register_scan(request("cloud", scan_));
+  expect_recovers_known_T(r);
+  auto inputs = nlohmann::json::parse(r.body)["inputs"];
+  EXPECT_EQ(inputs["scan_surfels"], 0);
+  EXPECT_EQ(inputs["scan_surfel_mm"], 0.0);
+  // A service told to reduce clouds of ≥ 1000 points: fewer surfels than points, the same pose.
+  start({"--surfel-min-points", "1000", "--surfel-points", "4"});
+  r = register_scan(request("cloud", scan_));
+  expect_recovers_known_T(r);
+  inputs = nlohmann::json::parse(r.body)["inputs"];
+  const auto surfels = inputs["scan_surfels"].get<std::size_t>(), points = inputs["scan_points"].get<std::size_t>();
+  EXPECT_EQ(points, sample(plates(), 1.5, 0.4).points.size());  // the scan as given
+  EXPECT_GT(surfels, points / 12);
+  EXPECT_LT(surfels, points / 2);
+  EXPECT_GT(inputs["scan_surfel_mm"].get<double>(), 1.5);  // coarser than the 1.5 mm grid
+}
+
 TEST_F(Register, AStraightSeamOnTwoPlatesIsReportedAsWeakAlongTheSeam) {
   // Base and one wall only: nothing stops the part sliding along their seam, the x axis.
   const std::vector<Plate> l_shape = {plates()[0], plates()[2]};

@@ -9,6 +9,11 @@
 namespace seampath::registration_api {
 namespace {
 
+constexpr registration::ScanSurfaceOptions kCoreDefaults{};
+static_assert(RegistrationLimits{}.surfel_min_points == kCoreDefaults.surfel_min_points &&
+                  RegistrationLimits{}.surfel_points == kCoreDefaults.surfel_points,
+              "the service's surfel defaults are the core's");
+
 http::Response too_many(const std::string& pointer, std::size_t n, std::size_t limit, const char* what) {
   const std::string message = std::to_string(n) + " " + what + " exceed the limit of " + std::to_string(limit) +
                               " (--max-points)";
@@ -51,7 +56,10 @@ tl::expected<ScanRead, http::Response> read_scan_surface(artifacts::ArtifactClie
     if (!cloud) return tl::unexpected(cloud.error());
     const double read_ms = ms_since(start);
     const auto build = Clock::now();
-    auto surface = registration::ScanSurface::from_cloud(std::move(cloud->cloud));
+    registration::ScanSurfaceOptions options;
+    options.surfel_min_points = limits.surfel_min_points;
+    options.surfel_points = limits.surfel_points;
+    auto surface = registration::ScanSurface::from_cloud(std::move(cloud->cloud), options);
     if (!surface) return tl::unexpected(problem_for(surface.error(), pointer));
     return ScanRead{std::move(*surface), cloud->dropped_non_finite, read_ms, ms_since(build)};
   }

@@ -76,7 +76,9 @@ nlohmann::json encode_inputs(const RequestInputs& in) {
           {"scan_dropped_non_finite", in.scan.entry->dropped_non_finite},
           {"scan_mesh", in.scan.surface().has_mesh()},
           {"scan_cached", in.scan.cached},
-          {"scan_spacing_mm", in.scan.surface().spacing_mm()}};
+          {"scan_spacing_mm", in.scan.surface().spacing_mm()},
+          {"scan_surfels", in.scan.surface().surfel_count()},
+          {"scan_surfel_mm", in.scan.surface().surfel_mm()}};
 }
 
 }  // namespace seampath::registration_api

@@ -14,6 +14,11 @@ struct RegistrationLimits {
   std::size_t max_control_points = 1000;  // per verify request
   std::size_t surface_cache = 4;          // scan surfaces kept, by scan artifact id (0: none)
   std::size_t max_body_bytes = 16u << 20; // JSON bodies (1000 control points in cad's form ≈ 1 MB)
+  // Scan clouds with normals of at least this many points become surfels (0: never), of about
+  // surfel_points points each (the core's ScanSurfaceOptions defaults; artifact_inputs.cpp
+  // checks that they agree).
+  std::size_t surfel_min_points = 250000;
+  double surfel_points = 16;
 };
 
 class RegistrationService;  // the surface cache and the handlers' shared state
