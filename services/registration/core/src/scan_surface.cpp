@@ -1,5 +1,6 @@
-// ScanSurface: k-d tree (nanoflann) over the scan points, local planes (cloud) or the mesh's
-// triangles (Embree, in surface_mesh.cpp), and the point-to-surface query of every later step.
+// ScanSurface: built from a cloud (surfels of a dense one, surfels.cpp) or a mesh, with a k-d tree
+// (nanoflann) over its points and their local planes (cloud) or the mesh's triangles (Embree,
+// surface_mesh.cpp). The point-to-surface query of every later step is in surface_query.cpp.
 #include "seampath/registration/scan_surface.hpp"
 
 #include <algorithm>
@@ -26,9 +27,7 @@ using geom::Vec3;
 // would be set by the noise. A planar patch, even of an anisotropic grid, gives 0.3–1.
 constexpr double kLineRatio = 0.05;
 constexpr std::size_t kSpacingSamples = 1024;  // the median of 1024 is within ~3 % of the whole's
-constexpr std::size_t kMaxCandidates = 16;
 constexpr std::size_t kMaxPlaneK = 64;
-constexpr double kSameSurfaceCos = 0.985;  // normals within ~10°: the same surface
 constexpr std::size_t kLeafSize = 10;
 
 // Below this many points one tree (the split and the second thread are not worth it).
@@ -166,7 +165,7 @@ tl::expected<ScanSurface, Error> ScanSurface::from_cloud(geom::PointCloud scan, 
   } else {
     impl->cloud = std::move(scan);
   }
-  impl->candidates = std::clamp<std::size_t>(options.plane_candidates, 1, std::min(kMaxCandidates, impl->cloud.points.size()));
+  impl->candidates = std::clamp<std::size_t>(options.plane_candidates, 1, std::min(detail::kMaxCandidates, impl->cloud.points.size()));
   build_tree(*impl, *box);
   prepare_planes(*impl, options);
   // Surfels: the border test keeps the scale of the scan's own points (their spacing is the
@@ -197,123 +196,6 @@ tl::expected<ScanSurface, Error> ScanSurface::from_mesh(geom::TriangleMesh mesh,
   return ScanSurface(std::move(impl));
 }
 
-SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm) const { return closest(p, gate_mm, kNoHint); }
-
-SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm, std::size_t hint) const {
-  const Impl& s = *impl_;
-  SurfaceMatch m;
-  if (s.mesh) {
-    const detail::MeshClosest c = detail::closest_on_mesh(s, p, gate_mm);
-    if (!c.found) return m;
-    const Vec3& n = s.mesh->face_normals[c.triangle];
-    const Vec3 d = p - c.point;
-    // Past the border of the scanned mesh the closest point is on a boundary edge, off to the side.
-    if ((d - d.dot(n) * n).norm() > s.max_lateral) return m;
-    const auto& tri = s.mesh->triangles[c.triangle];
-    std::size_t best = static_cast<std::size_t>(tri[0]);
-    for (int j = 1; j < 3; ++j) {
-      const auto v = static_cast<std::size_t>(tri[j]);
-      if ((s.cloud.points[v] - c.point).squaredNorm() < (s.cloud.points[best] - c.point).squaredNorm()) best = v;
-    }
-    return SurfaceMatch{true, c.point, n, d.norm(), best};
-  }
-  // The nearest point's plane, unless a point a little further lies on another surface (another
-  // normal) that passes closer: near an edge the very nearest point may lie on the other face.
-  // Only other surfaces compete, so on a plain face the noise of the planes is not minimised
-  // away (taking the least distance of k planes of one face would bias the RMSE low).
-  std::size_t idx[kMaxCandidates];
-  double d2[kMaxCandidates];
-  double best = std::numeric_limits<double>::infinity();
-  // Candidates farther than this cannot pass the gate and lateral tests below (|h| ≤ gate and
-  // lateral ≤ max_lateral put the scan point within gate + max_lateral, up to the offset of its
-  // plane's centre along the normal, covered by one spacing): the search stops there.
-  const double reach = gate_mm + s.max_lateral + s.spacing;
-  auto offer = [&](std::size_t i, const ScanSurface::Impl::Plane& pl) {
-    const double h = (p - pl.centre).dot(pl.normal);
-    const Vec3 to_point = p - s.cloud.points[i];
-    const double lateral = (to_point - to_point.dot(pl.normal) * pl.normal).norm();
-    if (std::abs(h) > gate_mm || lateral > s.max_lateral || std::abs(h) >= best) return;
-    best = std::abs(h);
-    m = SurfaceMatch{true, p - h * pl.normal, pl.normal, std::abs(h), i};
-  };
-  // A hint whose plane's wide neighbourhood holds every candidate of p: each of p's c nearest
-  // lies within 2·dh + others of the hint (dh: its distance from p; others: its own (c − 1)-th
-  // nearest other point), so when that is inside its reach the candidates come from its wide
-  // neighbours, not from the tree (the same points; the tree's float order may differ in ties).
-  std::size_t found = 0;
-  bool hinted = false;
-  if (hint < s.cloud.points.size() && s.neighbours) {
-    const ScanSurface::Impl::Plane* h = s.computed_plane(hint);
-    if (h && h->wide_count > 0 &&
-        2 * (p - s.cloud.points[hint]).norm() + static_cast<double>(h->others) < static_cast<double>(h->reach)) {
-      found = s.candidates_from(hint, *h, p, reach, idx, d2);
-      hinted = true;
-    }
-  }
-  ScanSurface::Impl::Plane first;
-  if (!hinted) {
-    // The nearest point alone first: near the surface its plane usually decides (Plane::others).
-    found = s.knn_within(p, 1, reach, idx, d2);
-    if (found == 0 || std::sqrt(d2[0]) > gate_mm + s.max_lateral) return m;
-    first = s.plane(idx[0]);
-    if (first.flat && 2 * std::sqrt(d2[0]) + static_cast<double>(first.others) < static_cast<double>(first.reach)) {
-      offer(idx[0], first);
-      return m;
-    }
-    found = s.knn_within(p, s.candidates, reach, idx, d2);
-  }
-  if (found == 0 || std::sqrt(d2[0]) > gate_mm + s.max_lateral) return m;
-  first = s.plane(idx[0]);
-  // Fast path (scan with normals): when the nearest point's k-neighbourhood holds one surface
-  // only and every other candidate lies inside it (closer to the nearest point than its k-th
-  // neighbour), no candidate can be on another surface: the loop below would skip them all.
-  // Same result with one plane instead of c (the others' planes need not even be computed).
-  if (first.flat) {
-    bool inside = true;
-    const Vec3& q0 = s.cloud.points[idx[0]];
-    const double r2 = static_cast<double>(first.reach) * static_cast<double>(first.reach);
-    for (std::size_t j = 1; j < found && inside; ++j) inside = (s.cloud.points[idx[j]] - q0).squaredNorm() < r2;
-    if (inside) {
-      offer(idx[0], first);
-      return m;
-    }
-  }
-  for (std::size_t j = 0; j < found; ++j) {
-    const std::size_t i = idx[j];
-    const ScanSurface::Impl::Plane pl = j == 0 ? first : s.plane(i);
-    if (!pl.ok) continue;
-    if (j > 0 && first.ok && std::abs(pl.normal.dot(first.normal)) > kSameSurfaceCos) continue;
-    offer(i, pl);
-  }
-  if (m.found || first.ok) return m;
-  // Only line-like neighbourhoods (one stripe): the nearest point itself.
-  if (d2[0] > gate_mm * gate_mm) return m;
-  return SurfaceMatch{true, s.cloud.points[idx[0]], first.normal, std::sqrt(d2[0]), idx[0]};
-}
-
-std::size_t ScanSurface::Impl::candidates_from(std::size_t hint, const Plane& h, const Vec3& p, double radius, std::size_t* idx,
-                                               double* d2) const {
-  // The same radius as knn_within's (padded for the tree's float coordinates).
-  const double r = radius * (1 + 1e-5) + 1e-3;
-  const double r2 = r * r;
-  std::size_t n = 0;
-  auto consider = [&](std::size_t i) {
-    const double d = (p - cloud.points[i]).squaredNorm();
-    if (d > r2 || (n == candidates && d >= d2[n - 1])) return;
-    std::size_t k = n < candidates ? n++ : n - 1;  // insertion into the sorted first `candidates`
-    for (; k > 0 && d2[k - 1] > d; --k) d2[k] = d2[k - 1], idx[k] = idx[k - 1];
-    d2[k] = d, idx[k] = i;
-  };
-  const std::uint32_t* nb = &neighbours[hint * wide];
-  bool has_hint = false;
-  for (std::size_t j = 0; j < h.wide_count; ++j) {
-    has_hint = has_hint || nb[j] == hint;
-    consider(nb[j]);
-  }
-  if (!has_hint) consider(hint);
-  return n;
-}
-
 ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i, std::uint32_t* wide_indices) const {
   Plane pl;
   std::size_t idx[kMaxPlaneK];
@@ -341,7 +223,7 @@ ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i, std::ui
     pl.centre = Vec3::Zero();
     std::size_t same = 0, same_wide = 0;
     for (std::size_t j = 0; j < found; ++j) {
-      if (std::abs(cloud.normals[idx[j]].dot(n)) <= kSameSurfaceCos) continue;
+      if (std::abs(cloud.normals[idx[j]].dot(n)) <= detail::kSameSurfaceCos) continue;
       ++same_wide;
       if (j >= plane_k) continue;
       pl.centre += cloud.points[idx[j]];

@@ -20,6 +20,9 @@
 namespace seampath::registration {
 
 namespace detail {
+inline constexpr std::size_t kMaxCandidates = 16;  // planes compared per query, at most
+inline constexpr double kSameSurfaceCos = 0.985;   // normals within ~10°: the same surface
+
 // The k-d tree holds float copies of the points relative to the scan's centre: half the memory
 // traffic of doubles for the search, which dominates a query; distances are then recomputed in
 // double, so only the choice among near-equal neighbours sees float rounding (~1e-4 mm).
