@@ -48,11 +48,6 @@ Pose Pose::from_isometry(const Eigen::Isometry3d& T) {
 
 bool Aabb::empty() const { return (min.array() > max.array()).any(); }
 
-void Aabb::extend(const Vec3& p) {
-  min = min.cwiseMin(p);
-  max = max.cwiseMax(p);
-}
-
 void Aabb::extend(const Aabb& other) {
   if (other.empty()) return;
   extend(other.min);

@@ -93,6 +93,10 @@ tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, 
   // Each point's nearest scan point at the last pass, the next pass's hint (ScanSurface::closest);
   // the whole sample's start from its coarse neighbour's.
   std::vector<std::size_t> hints(pts.size(), ScanSurface::kNoHint), coarse_hints(coarse_pts.size(), ScanSurface::kNoHint);
+  auto leave_coarse = [&] {
+    coarse = false;
+    for (std::size_t i = 0; i < pts.size(); ++i) hints[i] = coarse_hints[i / stride];
+  };
 
   IcpResult res;
   res.timing.setup_ms = ms_since(t0);
@@ -104,7 +108,7 @@ tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, 
   for (int it = 0; it < options.max_iterations && !stopped; ++it) {
     auto tc = Clock::now();
     detail::find_correspondences(coarse ? coarse_pts : pts, coarse ? coarse_nrm : nrm, T, scan, gate, options.threads, c,
-                                 coarse ? &coarse_hints : &hints);
+                                 coarse ? coarse_hints : hints);
     res.timing.correspondences_ms += ms_since(tc);
     if (c.count == 0) {
       res.stop = StopReason::no_overlap;
@@ -144,8 +148,8 @@ tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, 
       ++res.coarse_iterations;
       const double moved = (*step * moved_centre - moved_centre).norm() + angle * std::numbers::pi / 180 * radius;
       if (moved < options.coarse_step_mm || 2 * res.coarse_iterations >= options.max_iterations) {
-        coarse = false, prev_rmse = -1;
-        for (std::size_t i = 0; i < pts.size(); ++i) hints[i] = coarse_hints[i / stride];
+        leave_coarse();
+        prev_rmse = -1;
       }
       continue;  // the stop tests judge steps of the whole sample
     }
@@ -161,10 +165,9 @@ tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, 
   res.T_scan_cad = T;
   res.converged = res.stop == StopReason::transform_converged || res.stop == StopReason::rmse_converged;
 
-  if (coarse)  // the budget ended in the coarse stage
-    for (std::size_t i = 0; i < pts.size(); ++i) hints[i] = coarse_hints[i / stride];
+  if (coarse) leave_coarse();  // the budget ended in the coarse stage
   const auto tc = Clock::now();
-  detail::find_correspondences(pts, nrm, T, scan, gate, options.threads, c, &hints);
+  detail::find_correspondences(pts, nrm, T, scan, gate, options.threads, c, hints);
   res.timing.correspondences_ms += ms_since(tc);
   res.correspondences = c.count;
   res.fitness = static_cast<double>(c.count) / static_cast<double>(pts.size());

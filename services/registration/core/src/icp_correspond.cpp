@@ -28,7 +28,7 @@ std::uint32_t spread_bits(std::uint32_t v) {
 
 std::vector<std::size_t> spatial_order(const std::vector<geom::Vec3>& pts) {
   geom::Aabb box;
-  for (const auto& p : pts) box.min = box.min.cwiseMin(p), box.max = box.max.cwiseMax(p);
+  for (const auto& p : pts) box.extend(p);
   const double extent = std::max(box.extent().maxCoeff(), 1e-12);
   const double scale = 1023.0 / extent;
   // 30-bit Morton codes (1024 cells an axis: a cell holds a few points of a 1M-point sample)
@@ -56,7 +56,7 @@ std::vector<std::size_t> spatial_order(const std::vector<geom::Vec3>& pts) {
 
 void find_correspondences(const std::vector<geom::Vec3>& pts, const std::vector<geom::Vec3>& normals,
                           const Eigen::Isometry3d& T, const ScanSurface& scan, double gate_mm, unsigned threads,
-                          Correspondences& out, std::vector<std::size_t>* hints) {
+                          Correspondences& out, std::vector<std::size_t>& hints) {
   const std::size_t n = pts.size();
   out.p.resize(n), out.q.resize(n), out.np.resize(n), out.nq.resize(n), out.d.resize(n), out.valid.resize(n);
   out.w.assign(n, 0.0);
@@ -67,8 +67,8 @@ void find_correspondences(const std::vector<geom::Vec3>& pts, const std::vector<
     std::size_t c = 0;
     for (std::size_t i = b; i < e; ++i) {
       const geom::Vec3 p = T * pts[i];
-      const SurfaceMatch m = hints ? scan.closest(p, gate_mm, (*hints)[i]) : scan.closest(p, gate_mm);
-      if (hints && m.found) (*hints)[i] = m.nearest;
+      const SurfaceMatch m = scan.closest(p, gate_mm, hints[i]);
+      if (m.found) hints[i] = m.nearest;
       out.p[i] = p;
       out.valid[i] = m.found ? 1 : 0;
       out.np[i] = has_normals ? geom::Vec3(R * normals[i]) : geom::Vec3::Zero();

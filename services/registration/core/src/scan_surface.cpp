@@ -93,8 +93,8 @@ void prepare_planes(ScanSurface::Impl& s, const ScanSurfaceOptions& o) {
   }
   s.planes.reset(planes);
   s.state.reset(state);
-  if (s.cloud.has_normals() && n < std::numeric_limits<std::uint32_t>::max()) {
-    s.wide = std::min(ScanSurface::Impl::kMaxWide, std::min(kMaxPlaneK, 2 * s.plane_k));
+  if (s.cloud.has_normals()) s.wide = std::min(ScanSurface::Impl::kMaxWide, std::min(kMaxPlaneK, 2 * s.plane_k));
+  if (s.wide > 0 && n < std::numeric_limits<std::uint32_t>::max()) {
     auto* neighbours = static_cast<std::uint32_t*>(std::malloc(n * s.wide * sizeof(std::uint32_t)));
     if (!neighbours) throw std::bad_alloc();
     s.neighbours.reset(neighbours);
@@ -213,11 +213,10 @@ ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i, std::ui
   };
   if (cloud.has_normals()) {
     // The scan's own normals win where it has them (an organised or stripe scan's come from its
-    // image grid): the plane is the centroid of the k nearest and the point's normal; no PCA.
-    // The centroid of the neighbours on this point's surface only (normals within ~10°): near
-    // an edge the other face's points would pull it off this face.
-    // The one-surface test (flat, reach) looks twice as far, 2k neighbours: the wider the
-    // reach, the more queries the nearest point alone decides (see Plane::others).
+    // image grid): the plane is the point's normal through the centroid of those of its k
+    // nearest on its own surface (normals within ~10°: near an edge the other face's points
+    // would pull it off this face); no PCA. The one-surface test (flat, reach) looks twice as
+    // far, 2k neighbours: the wider the reach, the more queries one point decides (Plane::others).
     const std::size_t found = nearest(wide);
     const Vec3& n = cloud.normals[i];
     pl.centre = Vec3::Zero();

@@ -124,15 +124,16 @@ struct ScanSurface::Impl {
     }
   }
 
+  // Float rounding of the tree's coordinates: a search radius padded so that no point the double
+  // test would accept is pruned (candidates_from keeps the same radius).
+  static double padded(double radius) { return radius * (1 + 1e-5) + 1e-3; }
   // k nearest (k ≤ kMaxK), nearest first; d2 exact in double.
   std::size_t knn(const geom::Vec3& p, std::size_t k, std::size_t* idx, double* d2) const {
     return knn_bounded(p, std::min(k, kMaxK), std::numeric_limits<float>::max(), idx, d2);
   }
   // The same, only points within radius of p (fewer, or none, when the scan is farther).
   std::size_t knn_within(const geom::Vec3& p, std::size_t k, double radius, std::size_t* idx, double* d2) const {
-    // Float rounding of the coordinates: pad the radius so that no point the double test would
-    // accept is pruned.
-    const float r = static_cast<float>(radius * (1 + 1e-5) + 1e-3);
+    const auto r = static_cast<float>(padded(radius));
     return knn_bounded(p, std::min(k, kMaxK), r * r, idx, d2);
   }
   std::size_t knn_bounded(const geom::Vec3& p, std::size_t k, float r2, std::size_t* idx, double* d2) const {

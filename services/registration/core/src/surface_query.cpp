@@ -77,9 +77,9 @@ SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm, std::size_t hin
   }
   if (found == 0 || std::sqrt(d2[0]) > gate_mm + s.max_lateral) return m;
   first = s.plane(idx[0]);
-  // Fast path (scan with normals): when the nearest point's k-neighbourhood holds one surface
-  // only and every other candidate lies inside it (closer to the nearest point than its k-th
-  // neighbour), no candidate can be on another surface: the loop below would skip them all.
+  // Fast path (scan with normals): when the nearest point's wide (2k) neighbourhood holds one
+  // surface only and every other candidate lies inside it (closer to the nearest point than its
+  // reach), no candidate can be on another surface: the loop below would skip them all.
   // Same result with one plane instead of c (the others' planes need not even be computed).
   if (first.flat) {
     bool inside = true;
@@ -106,8 +106,7 @@ SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm, std::size_t hin
 
 std::size_t ScanSurface::Impl::candidates_from(std::size_t hint, const Plane& h, const Vec3& p, double radius, std::size_t* idx,
                                                double* d2) const {
-  // The same radius as knn_within's (padded for the tree's float coordinates).
-  const double r = radius * (1 + 1e-5) + 1e-3;
+  const double r = padded(radius);  // knn_within's radius
   const double r2 = r * r;
   std::size_t n = 0;
   auto consider = [&](std::size_t i) {

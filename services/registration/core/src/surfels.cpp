@@ -154,7 +154,7 @@ double surfel_voxel_mm(const geom::Aabb& box, const std::vector<Vec3>& points, d
 }
 
 geom::PointCloud reduce_to_surfels(const geom::PointCloud& scan, const geom::Aabb& box, double voxel_mm, unsigned threads) {
-  // At least 2^19 cells must span the extent: a coarser grid than asked for a scan kilometres wide.
+  // At most 2^19 − 1 cells an axis (the key's bits): a scan kilometres wide gets a coarser grid.
   const double cell = std::max(voxel_mm, box.extent().maxCoeff() / static_cast<double>(kAxisMax));
   const Grid grid{box.min, 1 / cell};
   const std::size_t n = scan.points.size();

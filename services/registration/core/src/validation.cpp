@@ -53,7 +53,7 @@ tl::expected<geom::Aabb, Error> validate_points(const std::vector<geom::Vec3>& p
     if (!pts[i].allFinite())
       return tl::unexpected(Error{ErrorCode::non_finite, field + "[" + std::to_string(i) + "]",
                                   "non-finite coordinate in " + field + "[" + std::to_string(i) + "]"});
-    box.min = box.min.cwiseMin(pts[i]), box.max = box.max.cwiseMax(pts[i]);
+    box.extend(pts[i]);
   }
   return box;
 }

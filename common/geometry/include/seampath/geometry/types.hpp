@@ -34,7 +34,8 @@ struct Aabb {
 
   // True when no point has been added (min > max on some axis). A single point is not empty.
   [[nodiscard]] bool empty() const;
-  void extend(const Vec3& p);
+  // Inline: it runs per point over scans of a million points.
+  void extend(const Vec3& p) { min = min.cwiseMin(p), max = max.cwiseMax(p); }
   void extend(const Aabb& other);
   // Only meaningful when !empty().
   [[nodiscard]] Vec3 center() const { return 0.5 * (min + max); }
