@@ -15,7 +15,7 @@ function(seampath_test name)
   target_compile_definitions(${name} PRIVATE
     SEAMPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SEAMPATH_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    SEAMPATH_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+    SEAMPATH_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
   endif()

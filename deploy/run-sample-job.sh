@@ -10,7 +10,7 @@
 # Build: Release, tests and benchmarks off, into build-release/ (kept apart from build/, which
 # deploy/run-tests.sh configures with tests on, so neither invalidates the other).
 #
-# The sample job: after an artifact round trip of the shared tee CAD file (upload, fetch back,
+# The sample job: after an artifact round trip of the tee CAD file of tests/data (upload, fetch back,
 # sha256 check), the welding method end to end on a sample T-joint (tools/workpiece): the part
 # is generated, placed in the cell off its nominal pose by a known transform, its stripe image is
 # simulated by the scan service, and a job (POST /v1/jobs) with three picks along the seam runs
@@ -38,7 +38,7 @@ while (($#)); do
 done
 
 build_dir="${build_dir_arg:-$repo/build-release}"
-data_dir="$repo/../shared/data"
+data_dir="$repo/tests/data"
 sample="$data_dir/weld_tee/8in10in_tee_01.ply"
 sample_type="application/x-ply"  # PLY has no registered media type; the store keeps what we send
 
@@ -84,7 +84,7 @@ if ((!no_build)); then
   echo "build: $((SECONDS - build_start)) s"
 fi
 
-[[ -f $sample ]] || fail "sample data not found: $sample (the shared test data lives in ../shared/data)"
+[[ -f $sample ]] || fail "sample data not found: $sample (the real test data lives in tests/data)"
 
 step "starting the services on 127.0.0.1 (deploy/launch.sh)"
 run_dir="$(mktemp -d "${TMPDIR:-/tmp}/seampath-sample.XXXXXX")"

@@ -1,5 +1,5 @@
 add_executable(bench_cad_pick_http bench_cad_pick_http.cpp)
 target_link_libraries(bench_cad_pick_http PRIVATE seampath_contract_harness nlohmann_json::nlohmann_json seampath_warnings)
-target_compile_definitions(bench_cad_pick_http PRIVATE SEAMPATH_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_compile_definitions(bench_cad_pick_http PRIVATE SEAMPATH_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 target_include_directories(bench_cad_pick_http PRIVATE ${PROJECT_SOURCE_DIR}/tests/contract)
 add_dependencies(bench_cad_pick_http seampath-cad)

@@ -2,7 +2,7 @@
 add_executable(bench_registration_icp bench_registration_icp.cpp bench_scenes.cpp pcl_icp_peer.cpp seampath_icp_peer.cpp)
 target_link_libraries(bench_registration_icp PRIVATE seampath_registration_core seampath_cad_core seampath_scan_core
                       pcl_common pcl_kdtree pcl_search pcl_registration seampath_memory seampath_warnings)
-target_compile_definitions(bench_registration_icp PRIVATE SEAMPATH_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_compile_definitions(bench_registration_icp PRIVATE SEAMPATH_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 if(Open3D_FOUND)
   find_package(OpenMP REQUIRED)
   target_sources(bench_registration_icp PRIVATE open3d_icp_peer.cpp)

@@ -17,7 +17,7 @@ struct IcpScene {
   double max_correspondence_mm = 5;
 };
 
-// The welded tee (shared/data/weld_tee CAD) on a table plane, displaced by a known T (3°, 10 mm):
+// The welded tee (tests/data/weld_tee CAD) on a table plane, displaced by a known T (3°, 10 mm):
 // a visible-surface sample of the CAD at its nominal pose (cad core, perspective view,
 // cad_points samples) against an organised width×height ray-cast scan of the displaced tee and the
 // table (σ = 0.05 mm along each ray, normals from the hit triangles).

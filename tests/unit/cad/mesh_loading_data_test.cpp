@@ -1,4 +1,4 @@
-// load_mesh on the real meshes in ../shared/data (see its README.md); skipped where absent.
+// load_mesh on the real meshes in tests/data (see its README.md).
 #include "seampath/cad/mesh_loading.hpp"
 
 #include <gtest/gtest.h>
@@ -39,7 +39,7 @@ geom::Aabb ascii_ply_vertex_box(const std::string& text) {
 
 TEST(MeshLoadingData, StanfordBunnyInMetres) {
   const auto path = data("bunny/bun_zipper.ply");
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present";
+  ASSERT_TRUE(std::filesystem::exists(path)) << path << " missing (tests/data is part of the repository)";
   const std::string bytes = read_file(path);
   auto r = load_mesh(bytes, {.units = Units::m});
   ASSERT_TRUE(r) << r.error().message;
@@ -68,7 +68,7 @@ TEST(MeshLoadingData, StanfordBunnyInMetres) {
 
 TEST(MeshLoadingData, StanfordBunnyLowResolution) {
   const auto path = data("bunny/bun_zipper_res2.ply");
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present";
+  ASSERT_TRUE(std::filesystem::exists(path)) << path << " missing (tests/data is part of the repository)";
   auto r = load_mesh(read_file(path), {.format = "ply", .units = Units::m});
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_EQ(r->report.input_triangles, 16301u);
@@ -79,7 +79,7 @@ TEST(MeshLoadingData, StanfordBunnyLowResolution) {
 TEST(MeshLoadingData, RangeScanPlyHasNoTriangles) {
   // bun000.ply holds only vertices and a range_grid element: a scan, not a CAD model.
   const auto path = data("bunny/bun000.ply");
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present";
+  ASSERT_TRUE(std::filesystem::exists(path)) << path << " missing (tests/data is part of the repository)";
   auto r = load_mesh(read_file(path), {});
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().code, LoadErrorCode::no_triangles) << r.error().message;
@@ -87,7 +87,7 @@ TEST(MeshLoadingData, RangeScanPlyHasNoTriangles) {
 
 TEST(MeshLoadingData, WeldTeeBinaryPlyWithCrlfHeaderAndFaceColours) {
   const auto path = data("weld_tee/8in10in_tee_01.ply");
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present";
+  ASSERT_TRUE(std::filesystem::exists(path)) << path << " missing (tests/data is part of the repository)";
   auto r = load_mesh(read_file(path), {.units = Units::m});
   ASSERT_TRUE(r) << r.error().message;
   const MeshReport& rep = r->report;

@@ -1,4 +1,4 @@
-// Real data (../shared/data/README.md): PCL's bun0/bun4 pair, the Stanford bunny range scans
+// Real data (tests/data/README.md): PCL's bun0/bun4 pair, the Stanford bunny range scans
 // bun000/bun045 and the bunny mesh registered to bun045 as CAD-to-scan, all against the
 // published ground truth. Metres in the files, millimetres here.
 #include <cstdio>
