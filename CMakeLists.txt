@@ -33,6 +33,11 @@ add_subdirectory(common)
 add_subdirectory(services)
 add_subdirectory(tools)
 
+include(cmake/SeampathLayering.cmake)
+seampath_check_layering(
+  seampath_geometry seampath_json seampath_geometry_json seampath_parallel seampath_memory seampath_raycast
+  seampath_mesh seampath_cloud seampath_path seampath_imaging seampath_http seampath_artifacts seampath_service)
+
 if(SEAMPATH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -13,10 +13,10 @@ add_dependencies(contract_orchestrator_artifacts seampath-orchestrator)
 seampath_test(contract_cad LABEL contract SOURCES cad_test.cpp DEPS seampath_contract_harness seampath_artifacts)
 add_dependencies(contract_cad seampath-cad)
 seampath_test(contract_scan LABEL contract SOURCES scan_test.cpp scan_merge_test.cpp scan_detection_test.cpp
-  DEPS seampath_contract_harness seampath_artifacts seampath_scan_core opencv_core opencv_imgcodecs)
+  DEPS seampath_contract_harness seampath_artifacts seampath_scan_core seampath_cloud seampath_geometry_json opencv_core opencv_imgcodecs)
 add_dependencies(contract_scan seampath-scan)
 seampath_test(contract_registration LABEL contract SOURCES registration_test.cpp registration_verify_test.cpp
-  DEPS seampath_contract_harness seampath_artifacts seampath_geometry seampath_cad_core)
+  DEPS seampath_contract_harness seampath_artifacts seampath_geometry_json seampath_cloud seampath_path)
 add_dependencies(contract_registration seampath-registration)
 seampath_test(contract_export LABEL contract SOURCES export_test.cpp DEPS seampath_contract_harness seampath_artifacts Eigen3::Eigen)
 add_dependencies(contract_export seampath-export)

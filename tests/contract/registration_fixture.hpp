@@ -11,8 +11,8 @@
 
 #include <Eigen/Geometry>
 
-#include "seampath/geometry/json_codec.hpp"
-#include "seampath/geometry/ply.hpp"
+#include "seampath/geometry_json/json_codec.hpp"
+#include "seampath/cloud/ply_writer.hpp"
 #include "compute_service_test.hpp"
 
 namespace seampath::contract {

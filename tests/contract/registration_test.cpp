@@ -11,8 +11,8 @@ class Register : public RegistrationContract {
   // The CAD sample (2 mm grid) and the scan of the same plates (1.5 mm grid, other offset) moved by T.
   void SetUp() override {
     RegistrationContract::SetUp();
-    cad_ = store(geom::encode_ply(sample(plates(), 2.0, 1.0)));
-    scan_ = store(geom::encode_ply(geom::transformed(sample(plates(), 1.5, 0.4), known_T())));
+    cad_ = store(cloud::encode_ply(sample(plates(), 2.0, 1.0)));
+    scan_ = store(cloud::encode_ply(geom::transformed(sample(plates(), 1.5, 0.4), known_T())));
   }
   nlohmann::json request(const std::string& scan_key, const std::string& scan_id) const {
     return {{"cad_sample", cad_}, {"scan", {{scan_key, scan_id}}}};
@@ -45,7 +45,7 @@ TEST_F(Register, EveryMethodRecoversTheKnownTransformFromACloud) {
 }
 
 TEST_F(Register, RecoversTheKnownTransformFromAScannedMeshAndCachesTheSurface) {
-  const std::string mesh = store(geom::encode_ply(geom::transformed(triangulate(plates(), 40), known_T())));
+  const std::string mesh = store(cloud::encode_ply(geom::transformed(triangulate(plates(), 40), known_T())));
   auto r = register_scan(request("mesh", mesh));
   expect_recovers_known_T(r);
   auto inputs = nlohmann::json::parse(r.body)["inputs"];
@@ -63,8 +63,8 @@ TEST_F(Register, RecoversTheKnownTransformFromAScannedMeshAndCachesTheSurface) {
   EXPECT_FALSE(nlohmann::json::parse(register_scan(request("cloud", mesh)).body)["inputs"]["scan_cached"]);
 
   start({"--surface-cache", "0"});
-  cad_ = store(geom::encode_ply(sample(plates(), 2.0, 1.0)));
-  const std::string again = store(geom::encode_ply(geom::transformed(triangulate(plates(), 40), known_T())));
+  cad_ = store(cloud::encode_ply(sample(plates(), 2.0, 1.0)));
+  const std::string again = store(cloud::encode_ply(geom::transformed(triangulate(plates(), 40), known_T())));
   register_scan(request("mesh", again));
   EXPECT_FALSE(nlohmann::json::parse(register_scan(request("mesh", again)).body)["inputs"]["scan_cached"]);
 }
@@ -113,8 +113,8 @@ TEST_F(Register, IcpIteratesOnAUniformSubsampleOfSamplePointsAndReportsIt) {
 TEST_F(Register, AStraightSeamOnTwoPlatesIsReportedAsWeakAlongTheSeam) {
   // Base and one wall only: nothing stops the part sliding along their seam, the x axis.
   const std::vector<Plate> l_shape = {plates()[0], plates()[2]};
-  cad_ = store(geom::encode_ply(sample(l_shape, 2.0, 1.0)));
-  const std::string scan = store(geom::encode_ply(sample(l_shape, 1.5, 0.4)));
+  cad_ = store(cloud::encode_ply(sample(l_shape, 2.0, 1.0)));
+  const std::string scan = store(cloud::encode_ply(sample(l_shape, 1.5, 0.4)));
   auto r = register_scan(request("cloud", scan));
   ASSERT_EQ(r.status, 200u) << r.body;
   ASSERT_TRUE(matches_schema(r.body, "registration-icp-result.schema.json"));
@@ -130,7 +130,7 @@ TEST_F(Register, AStraightSeamOnTwoPlatesIsReportedAsWeakAlongTheSeam) {
   // With freeze_weak_directions the pose keeps its nominal x while y and z are measured.
   Eigen::Isometry3d moved = Eigen::Isometry3d::Identity();
   moved.translation() = Eigen::Vector3d(3, 0.5, 0.5);
-  nlohmann::json body = request("cloud", store(geom::encode_ply(geom::transformed(sample(l_shape, 1.5, 0.4), moved))));
+  nlohmann::json body = request("cloud", store(cloud::encode_ply(geom::transformed(sample(l_shape, 1.5, 0.4), moved))));
   body["options"] = {{"freeze_weak_directions", true}};
   r = register_scan(body);
   ASSERT_EQ(r.status, 200u) << r.body;
@@ -143,7 +143,7 @@ TEST_F(Register, AStraightSeamOnTwoPlatesIsReportedAsWeakAlongTheSeam) {
 TEST_F(Register, AScanOneMetreAwayIsANoOverlapResultNotAnError) {
   Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
   far.translation() = Eigen::Vector3d(1000, 0, 0);
-  const std::string scan = store(geom::encode_ply(geom::transformed(sample(plates(), 1.5, 0.4), far)));
+  const std::string scan = store(cloud::encode_ply(geom::transformed(sample(plates(), 1.5, 0.4), far)));
   auto r = register_scan(request("cloud", scan));
   ASSERT_EQ(r.status, 200u) << r.body;
   ASSERT_TRUE(matches_schema(r.body, "registration-icp-result.schema.json"));
@@ -202,28 +202,28 @@ TEST_F(Register, UnusableCloudsAre422sNamingTheArtifact) {
 
   geom::PointCloud tiny = sample(plates(), 2.0, 1.0);
   tiny.points.resize(5), tiny.normals.resize(5);
-  auto r = register_scan(request("cloud", store(geom::encode_ply(tiny))));
+  auto r = register_scan(request("cloud", store(cloud::encode_ply(tiny))));
   ASSERT_TRUE(points_at(r, 422, "/scan/cloud"));
   EXPECT_EQ(nlohmann::json::parse(r.body)["type"], "urn:seampath:problem:too-few-points");
 
   // Points with a NaN coordinate are dropped and counted, the rest registered.
   geom::PointCloud holes = geom::transformed(sample(plates(), 1.5, 0.4), known_T());
   for (std::size_t i = 0; i < holes.points.size(); i += 100) holes.points[i].x() = std::nan("");
-  r = register_scan(request("cloud", store(geom::encode_ply(holes))));
+  r = register_scan(request("cloud", store(cloud::encode_ply(holes))));
   expect_recovers_known_T(r);
   EXPECT_EQ(nlohmann::json::parse(r.body)["inputs"]["scan_dropped_non_finite"], (holes.points.size() + 99) / 100);
 
   // The CAD sample written in metres against a scan in mm: 1000× smaller, a likely unit error.
   geom::PointCloud metres = sample(plates(), 2.0, 1.0);
   for (auto& p : metres.points) p *= 1e-3;
-  r = register_scan({{"cad_sample", store(geom::encode_ply(metres))}, {"scan", {{"cloud", scan_}}}});
+  r = register_scan({{"cad_sample", store(cloud::encode_ply(metres))}, {"scan", {{"cloud", scan_}}}});
   ASSERT_TRUE(points_at(r, 422, "/cad_sample"));
   EXPECT_EQ(nlohmann::json::parse(r.body)["type"], "urn:seampath:problem:unit-mismatch");
 }
 
 TEST_F(Register, CloudsBeyondMaxPointsAre413s) {
   start({"--max-points", "1000"});
-  cad_ = store(geom::encode_ply(sample(plates(), 2.0, 1.0)));
+  cad_ = store(cloud::encode_ply(sample(plates(), 2.0, 1.0)));
   EXPECT_TRUE(points_at(register_scan(request("cloud", cad_)), 413, "/cad_sample"));
 }
 

@@ -4,19 +4,19 @@
 #include <numbers>
 
 #include "registration_fixture.hpp"
-#include "seampath/cad/tool_frames.hpp"
+#include "seampath/path/tool_frames.hpp"
 
 namespace seampath::contract {
 namespace {
 
 // Two picks from above: one on the base, one on the shelf (weld points p2, approach points p1).
-std::vector<cad::ControlPointFrames> frames() {
-  const std::vector<cad::ControlPointInput> picks = {{{60, 50, 100}, {60, 50, 0}}, {{160, 80, 140}, {160, 80, 40}}};
-  return *cad::build_path(picks, {});
+std::vector<path::ControlPointFrames> frames() {
+  const std::vector<path::ControlPointInput> picks = {{{60, 50, 100}, {60, 50, 0}}, {{160, 80, 140}, {160, 80, 40}}};
+  return *path::build_path(picks, {});
 }
 
 // A control point as the cad service's /path route writes it (cad-path-response.schema.json).
-nlohmann::json path_element(std::size_t index, const cad::ControlPointInput& pick, const cad::ControlPointFrames& f) {
+nlohmann::json path_element(std::size_t index, const path::ControlPointInput& pick, const path::ControlPointFrames& f) {
   auto tool_pose = [&](const geom::Vec3& position) {
     nlohmann::json matrix = nlohmann::json::array();
     for (int r = 0; r < 3; ++r) matrix.push_back({f.frame.rotation(r, 0), f.frame.rotation(r, 1), f.frame.rotation(r, 2)});
@@ -49,11 +49,11 @@ class Verify : public RegistrationContract {
  protected:
   void SetUp() override {
     RegistrationContract::SetUp();
-    cad_ = store(geom::encode_ply(sample(plates(), 2.0, 1.0)));
+    cad_ = store(cloud::encode_ply(sample(plates(), 2.0, 1.0)));
   }
   nlohmann::json request(const std::vector<Plate>& scanned, const Eigen::Isometry3d& T) {
     return {{"cad_sample", cad_},
-            {"scan", {{"cloud", store(geom::encode_ply(geom::transformed(sample(scanned, 1.5, 0.4), T)))}}},
+            {"scan", {{"cloud", store(cloud::encode_ply(geom::transformed(sample(scanned, 1.5, 0.4), T)))}}},
             {"control_points", control_points()}};
   }
   nlohmann::json verify(const nlohmann::json& body) {
@@ -147,7 +147,7 @@ TEST_F(Verify, AShelfOffByOneAndAHalfMillimetresMovesItsControlPointAndFlagsTheP
 
 TEST_F(Verify, OnAScannedMeshTheControlPointsHitItsTriangles) {
   nlohmann::json body = request(plates(), known_T());
-  body["scan"] = {{"mesh", store(geom::encode_ply(geom::transformed(triangulate(plates(41.5), 40), known_T())))}};
+  body["scan"] = {{"mesh", store(cloud::encode_ply(geom::transformed(triangulate(plates(41.5), 40), known_T())))}};
   body["initial_transform"] = geom::encode_transform(known_T());
   body["options"] = {{"kernel", "tukey"}, {"kernel_scale_mm", 0.5}};
   const auto out = verify(body);
@@ -186,7 +186,7 @@ TEST_F(Verify, BadControlPointsAre422sNamingThem) {
   EXPECT_TRUE(is_problem(post("/v1/verify", body.dump()), 422));
 
   start({"--max-control-points", "1"});
-  cad_ = store(geom::encode_ply(sample(plates(), 2.0, 1.0)));
+  cad_ = store(cloud::encode_ply(sample(plates(), 2.0, 1.0)));
   r = post("/v1/verify", request(plates(), known_T()).dump());
   ASSERT_TRUE(is_problem(r, 422));
   EXPECT_EQ(nlohmann::json::parse(r.body)["errors"][0]["pointer"], "/control_points");

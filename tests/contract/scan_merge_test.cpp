@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "scan_fixture.hpp"
-#include "seampath/geometry/json_codec.hpp"
+#include "seampath/geometry_json/json_codec.hpp"
 
 namespace seampath::contract {
 namespace {

@@ -1,4 +1,8 @@
 add_subdirectory(geometry)
+add_subdirectory(raycast)
+add_subdirectory(mesh)
+add_subdirectory(cloud)
+add_subdirectory(path)
 add_subdirectory(json)
 add_subdirectory(http)
 add_subdirectory(artifacts)

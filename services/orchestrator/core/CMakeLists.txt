@@ -15,5 +15,5 @@ seampath_library(seampath_orchestrator_core
     src/job_view.cpp
     src/sqlite.cpp
     src/timestamp.cpp
-  PUBLIC_DEPS seampath_artifacts seampath_geometry nlohmann_json::nlohmann_json tl::expected
+  PUBLIC_DEPS seampath_artifacts seampath_geometry_json nlohmann_json::nlohmann_json tl::expected
   PRIVATE_DEPS SQLite::SQLite3 spdlog::spdlog)

@@ -4,6 +4,6 @@
 file(GLOB SEAMPATH_SCAN_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 seampath_library(seampath_scan_core
   SOURCES ${SEAMPATH_SCAN_CORE_SOURCES}
-  PUBLIC_DEPS seampath_geometry tl::expected Eigen3::Eigen
-  PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads seampath_cad_core
-    seampath_nanoflann pcl_common pcl_io pcl_kdtree pcl_search pcl_registration)
+  PUBLIC_DEPS seampath_geometry seampath_cloud tl::expected Eigen3::Eigen
+  PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads seampath_raycast
+    pcl_common pcl_kdtree pcl_search pcl_registration)

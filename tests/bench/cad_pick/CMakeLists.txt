@@ -1,9 +1,8 @@
 # bench_cad_pick: seampath::cad::pick vs raw Embree on the same scene vs Open3D's RaycastingScene.
 # A plain executable that prints a table (it is never a timed test).
 add_executable(bench_cad_pick bench_cad_pick.cpp raw_embree.cpp)
-target_link_libraries(bench_cad_pick PRIVATE seampath_cad_core embree seampath_parallel seampath_warnings)
-# For ray_parallel.hpp only: the raw baselines split rays over threads exactly as pick() does.
-target_include_directories(bench_cad_pick PRIVATE ${PROJECT_SOURCE_DIR}/services/cad/core/src)
+# The raw baselines split rays over threads exactly as pick() does (seampath/raycast/ray_batches.hpp).
+target_link_libraries(bench_cad_pick PRIVATE seampath_cad_core seampath_raycast embree seampath_parallel seampath_warnings)
 if(Open3D_FOUND)
   # Open3D's headers stay in one file: they are slow to compile and only this peer needs them.
   target_sources(bench_cad_pick PRIVATE open3d_peer.cpp)

@@ -1,5 +1,5 @@
 // bench_cad_pick [rays=100000] [grid=708]: rays/s of seampath::cad::pick against raw Embree on
-// the same RTCScene (the limit) and against Open3D's RaycastingScene, on a ~1M-triangle noisy
+// an Embree scene built as RayScene builds its own (the limit) and against Open3D's RaycastingScene, on a ~1M-triangle noisy
 // height field. Each figure is the median of 5 timed runs after one warm-up run.
 #include <algorithm>
 #include <chrono>
@@ -13,14 +13,14 @@
 
 #include "raw_embree.hpp"
 #include "seampath/cad/picking.hpp"
-#include "seampath/cad/ray_scene.hpp"
+#include "seampath/raycast/ray_scene.hpp"
 #ifdef SEAMPATH_BENCH_OPEN3D
 #include "open3d_peer.hpp"
 #endif
 
 namespace {
 
-using seampath::cad::Ray;
+using seampath::raycast::Ray;
 using seampath::geom::TriangleMesh;
 using seampath::geom::Vec3;
 using Clock = std::chrono::steady_clock;
@@ -136,8 +136,9 @@ int main(int argc, char** argv) {
     return result;
   };
   double build_s = 0, plain_s = 0, o3d_like_s = 0, o3d_first_s = 0;
-  const auto scene = timed([&] { return std::make_unique<seampath::cad::RayScene>(mesh); }, build_s);
-  const auto robust = static_cast<RTCScene>(scene->embree_scene());
+  const auto scene = timed([&] { return std::make_unique<seampath::raycast::RayScene>(mesh); }, build_s);
+  // RayScene keeps its Embree scene to itself: the raw baselines get one built the same way.
+  const RTCScene robust = bench::build_scene(mesh, RTC_SCENE_FLAG_ROBUST, RTC_BUILD_QUALITY_HIGH);
   const RTCScene plain = timed([&] { return bench::build_scene(mesh, RTC_SCENE_FLAG_NONE, RTC_BUILD_QUALITY_HIGH); }, plain_s);
   // Open3D 0.16's scene settings: ROBUST | CONTEXT_FILTER_FUNCTION, default (medium) build quality.
   const RTCScene o3d_like = timed([&] {
@@ -147,7 +148,7 @@ int main(int argc, char** argv) {
 
   std::vector<Case> cases;
   std::vector<seampath::cad::Pick> picks;
-  std::vector<seampath::cad::RayHit> hits;
+  std::vector<seampath::raycast::RayHit> hits;
   std::vector<std::uint32_t> raw1, raw16, plain1, recipe, o3d;
   auto add = [&cases](std::string name, std::function<void(unsigned)> run, std::function<std::vector<std::uint32_t>()> ids) {
     cases.push_back(Case{std::move(name), std::move(run), std::move(ids)});
@@ -157,7 +158,7 @@ int main(int argc, char** argv) {
       [&] { return ids_of(picks); });
   add("    RayScene::intersect batch (no p1)", [&](unsigned t) { hits = scene->intersect(rays, t); },
       [&] { return ids_of(hits); });
-  add("(b) raw rtcIntersect1, same scene", [&](unsigned t) { raw1 = bench::raw_intersect1(robust, rtc_rays, t); }, keep(raw1));
+  add("(b) raw rtcIntersect1, RayScene's scene settings", [&](unsigned t) { raw1 = bench::raw_intersect1(robust, rtc_rays, t); }, keep(raw1));
   add("    raw rtcIntersect16 packets", [&](unsigned t) { raw16 = bench::raw_intersect16(robust, rtc_rays, t); }, keep(raw16));
   add("    raw rtcIntersect1, no ROBUST flag", [&](unsigned t) { plain1 = bench::raw_intersect1(plain, rtc_rays, t); },
       keep(plain1));
@@ -194,6 +195,7 @@ int main(int argc, char** argv) {
   for (const Case& c : cases)
     if (&c != &a) std::printf("%-40s vs (a): %6zu rays differ in hit or triangle\n", c.name.c_str(), count_differences(c.result, a.result));
   std::printf("load average at end: %s\n", loadavg().c_str());
+  rtcReleaseScene(robust);
   rtcReleaseScene(plain);
   rtcReleaseScene(o3d_like);
   return count_differences(a.result, find("(b)").result) == 0 ? EXIT_SUCCESS : EXIT_FAILURE;  // (a) and (b) must agree

@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "seampath/cad/ray_scene.hpp"
+#include "seampath/raycast/ray_scene.hpp"
 
 namespace bench {
 

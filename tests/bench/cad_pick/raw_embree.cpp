@@ -5,13 +5,13 @@
 #include <stdexcept>
 
 // The same chunking as RayScene/pick, so that thread counts compare like with like.
-#include "ray_parallel.hpp"
+#include "seampath/raycast/ray_batches.hpp"
 
 namespace bench {
 
-using seampath::cad::detail::parallel_chunks;
+using seampath::raycast::parallel_ray_chunks;
 
-std::vector<RTCRay> to_rtc_rays(std::span<const seampath::cad::Ray> rays) {
+std::vector<RTCRay> to_rtc_rays(std::span<const seampath::raycast::Ray> rays) {
   std::vector<RTCRay> out(rays.size());
   for (std::size_t i = 0; i < rays.size(); ++i) {
     RTCRay& r = out[i];
@@ -31,7 +31,7 @@ std::vector<RTCRay> to_rtc_rays(std::span<const seampath::cad::Ray> rays) {
 
 std::vector<std::uint32_t> raw_intersect1(RTCScene scene, const std::vector<RTCRay>& rays, unsigned threads) {
   std::vector<std::uint32_t> ids(rays.size());
-  parallel_chunks(rays.size(), threads, [&](std::size_t begin, std::size_t end) {
+  parallel_ray_chunks(rays.size(), threads, [&](std::size_t begin, std::size_t end) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     for (std::size_t i = begin; i < end; ++i) {
@@ -48,7 +48,7 @@ std::vector<std::uint32_t> raw_intersect1(RTCScene scene, const std::vector<RTCR
 
 std::vector<std::uint32_t> raw_intersect16(RTCScene scene, const std::vector<RTCRay>& rays, unsigned threads) {
   std::vector<std::uint32_t> ids(rays.size());
-  parallel_chunks(rays.size(), threads, [&](std::size_t begin, std::size_t end) {
+  parallel_ray_chunks(rays.size(), threads, [&](std::size_t begin, std::size_t end) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     for (std::size_t first = begin; first < end; first += 16) {
@@ -80,6 +80,7 @@ RTCScene build_scene(const seampath::geom::TriangleMesh& mesh, RTCSceneFlags fla
   rtcSetSceneFlags(scene, flags);
   rtcSetSceneBuildQuality(scene, quality);
   RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  rtcSetGeometryBuildQuality(g, quality);  // as RayScene does
   auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                         3 * sizeof(float), mesh.vertices.size()));
   auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
@@ -101,7 +102,7 @@ std::vector<std::uint32_t> open3d_recipe(RTCScene scene, std::span<const float> 
   const std::size_t n = rays6.size() / 6;
   std::vector<float> t_hit(n), uvs(2 * n), normals(3 * n);
   std::vector<std::uint32_t> geometry_ids(n), primitive_ids(n);
-  parallel_chunks(n, threads, [&](std::size_t begin, std::size_t end) {
+  parallel_ray_chunks(n, threads, [&](std::size_t begin, std::size_t end) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     for (std::size_t first = begin; first < end; first += kBatch) {

@@ -1,27 +1,28 @@
 #pragma once
 // The baselines of bench_cad_pick written straight against Embree: the speed limit for
-// seampath::cad::pick on the same RTCScene, and the packet / non-robust variants it was chosen over.
+// seampath::cad::pick on a scene built as RayScene builds its own, and the packet / non-robust variants it was chosen over.
 #include <embree3/rtcore.h>
 
 #include <cstdint>
 #include <span>
 #include <vector>
 
-#include "seampath/cad/ray_scene.hpp"
+#include "seampath/raycast/ray_scene.hpp"
 
 namespace bench {
 
 inline constexpr std::uint32_t kMiss = RTC_INVALID_GEOMETRY_ID;
 
 // Rays converted to float once, outside the timed loops (the limit does no conversion).
-std::vector<RTCRay> to_rtc_rays(std::span<const seampath::cad::Ray> rays);
+std::vector<RTCRay> to_rtc_rays(std::span<const seampath::raycast::Ray> rays);
 
 // Triangle id of the first hit of every ray, kMiss for none.
 std::vector<std::uint32_t> raw_intersect1(RTCScene scene, const std::vector<RTCRay>& rays, unsigned threads);
 std::vector<std::uint32_t> raw_intersect16(RTCScene scene, const std::vector<RTCRay>& rays, unsigned threads);
 
-// The same mesh as another scene on a device of the bench's own, e.g. without
-// RTC_SCENE_FLAG_ROBUST to price that flag. Release with rtcReleaseScene.
+// The mesh as an Embree scene on a device of the bench's own: with RayScene's settings
+// (RTC_SCENE_FLAG_ROBUST, RTC_BUILD_QUALITY_HIGH) for the raw limit, or without ROBUST to price
+// that flag. Release with rtcReleaseScene.
 RTCScene build_scene(const seampath::geom::TriangleMesh& mesh, RTCSceneFlags flags, RTCBuildQuality quality);
 
 // Open3D 0.16's RaycastingScene::CastRays re-enacted on raw Embree with ray.mask = ~0 instead

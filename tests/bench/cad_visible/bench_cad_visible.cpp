@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "seampath/cad/ray_scene.hpp"
+#include "seampath/raycast/ray_scene.hpp"
 #include "seampath/cad/visible_surface.hpp"
 
 namespace {
@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
   const auto mesh = height_field(n);
   std::printf("mesh: %zu vertices, %zu triangles (%.0f ms)\n", mesh.vertices.size(), mesh.triangles.size(), ms_since(t0));
   t0 = std::chrono::steady_clock::now();
-  const cad::RayScene scene(mesh);
+  const seampath::raycast::RayScene scene(mesh);
   std::printf("RayScene build: %.0f ms\n", ms_since(t0));
 
   cad::PerspectiveView camera;

@@ -1,6 +1,6 @@
 # bench_registration_icp: seampath ICP vs PCL 1.13 ICP / ICP with normals vs Open3D 0.16, same clouds.
 add_executable(bench_registration_icp bench_registration_icp.cpp bench_scenes.cpp pcl_icp_peer.cpp seampath_icp_peer.cpp)
-target_link_libraries(bench_registration_icp PRIVATE seampath_registration_core seampath_cad_core seampath_scan_core
+target_link_libraries(bench_registration_icp PRIVATE seampath_registration_core seampath_cad_core seampath_mesh seampath_cloud
                       pcl_common pcl_kdtree pcl_search pcl_registration seampath_memory seampath_warnings)
 target_compile_definitions(bench_registration_icp PRIVATE SEAMPATH_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 if(Open3D_FOUND)

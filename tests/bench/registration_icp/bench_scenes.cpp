@@ -6,11 +6,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "seampath/cad/mesh_loading.hpp"
-#include "seampath/cad/ray_scene.hpp"
+#include "seampath/mesh/mesh_loading.hpp"
+#include "seampath/raycast/ray_scene.hpp"
 #include "seampath/cad/visible_surface.hpp"
-#include "seampath/scan/cloud_io.hpp"
-#include "seampath/scan/cloud_merge.hpp"
+#include "seampath/cloud/cloud_io.hpp"
+#include "seampath/cloud/normals.hpp"
 
 namespace seampath::bench {
 namespace {
@@ -42,9 +42,9 @@ geom::Vec3 centroid(const geom::PointCloud& c) {
 }  // namespace
 
 IcpScene tee_on_table(const std::string& data_dir, std::size_t cad_points, int width, int height) {
-  cad::LoadOptions load;
-  load.units = cad::Units::m;
-  auto loaded = cad::load_mesh(read_file(data_dir + "/weld_tee/8in10in_tee_01.ply"), load);
+  mesh::LoadOptions load;
+  load.units = geom::Units::m;
+  auto loaded = mesh::load_mesh(read_file(data_dir + "/weld_tee/8in10in_tee_01.ply"), load);
   if (!loaded) throw std::runtime_error("tee: " + loaded.error().message);
   const geom::TriangleMesh& tee = loaded->mesh;
   const geom::Aabb box = tee.bbox();
@@ -67,7 +67,7 @@ IcpScene tee_on_table(const std::string& data_dir, std::size_t cad_points, int w
   view.cx = 0.5 * (width - 1), view.cy = 0.5 * (height - 1);
 
   // CAD: the visible surface at the nominal pose.
-  cad::RayScene cad_scene(tee);
+  raycast::RayScene cad_scene(tee);
   cad::VisibilityOptions vis;
   vis.view = view;
   vis.max_points = cad_points;
@@ -85,9 +85,9 @@ IcpScene tee_on_table(const std::string& data_dir, std::size_t cad_points, int w
   scene.triangles.emplace_back(b, b + 1, b + 2);
   scene.triangles.emplace_back(b, b + 2, b + 3);
   geom::update_face_normals(scene);
-  cad::RayScene scan_scene(scene);
+  raycast::RayScene scan_scene(scene);
   const Eigen::Isometry3d T_cam = view.pose.to_isometry();
-  std::vector<cad::Ray> rays;
+  std::vector<raycast::Ray> rays;
   rays.reserve(std::size_t(width) * std::size_t(height));
   for (int row = 0; row < height; ++row) {
     for (int col = 0; col < width; ++col) {
@@ -110,11 +110,11 @@ IcpScene tee_on_table(const std::string& data_dir, std::size_t cad_points, int w
 
 IcpScene bunny_pair(const std::string& data_dir) {
   auto read = [&](const std::string& file) {
-    auto r = scan::read_cloud(read_file(data_dir + "/bunny/" + file), scan::CloudFormat::ply, 1000.0);
+    auto r = cloud::read_cloud(read_file(data_dir + "/bunny/" + file), cloud::CloudFormat::ply, 1000.0);
     if (!r) throw std::runtime_error(file + ": " + r.error().message);
-    scan::NormalOptions no;
+    cloud::NormalOptions no;
     no.viewpoint = geom::Vec3(0, 0, 1000);  // the scanner looked along −z of each scan's frame
-    scan::estimate_normals(r->cloud, no);
+    cloud::estimate_normals(r->cloud, no);
     return std::move(r->cloud);
   };
   IcpScene s;

@@ -23,8 +23,8 @@
 #include <nlohmann/json.hpp>
 
 #include "seampath/artifacts/artifact_client.hpp"
-#include "seampath/geometry/json_codec.hpp"
-#include "seampath/geometry/ply.hpp"
+#include "seampath/geometry_json/json_codec.hpp"
+#include "seampath/cloud/ply_writer.hpp"
 #include "seampath/http/client.hpp"
 #include "service_process.hpp"
 
@@ -131,13 +131,13 @@ int main(int argc, char** argv) {
   std::filesystem::remove_all(dir);
   auto store = *artifacts::open_artifacts_dir(dir);
   std::mt19937_64 rng(7);
-  const std::string cad = store->put(geom::encode_ply(sample(20'000, false, rng)), "application/x-ply")->id.str();
+  const std::string cad = store->put(cloud::encode_ply(sample(20'000, false, rng)), "application/x-ply")->id.str();
   std::printf("POST /v1/verify, CAD sample %s, 10 control points; median of %d after one warm-up; times in ms\n",
               "20,000 points", repeats);
   std::printf("scan pts   surface   wall    read  surface     icp  rmse+cps  server   verdict it  global RMSE\n");
   for (const std::size_t n : {std::size_t{100'000}, std::size_t{1'000'000}}) {
     const geom::PointCloud scan = geom::transformed(sample(n, true, rng), known_T());
-    const std::string id = store->put(geom::encode_ply(scan), "application/x-ply")->id.str();
+    const std::string id = store->put(cloud::encode_ply(scan), "application/x-ply")->id.str();
     const nlohmann::json body = {{"cad_sample", cad}, {"scan", {{"cloud", id}}}, {"control_points", control_points()}};
     for (const bool cached : {false, true})
       if (bench(dir, body.dump(), scan.points.size(), cached, repeats) != 0) return 1;

@@ -11,8 +11,8 @@ namespace {
 
 using seampath::cad::PinholeCamera;
 using seampath::cad::Pick;
-using seampath::cad::Ray;
-using seampath::cad::RayScene;
+using seampath::raycast::Ray;
+using seampath::raycast::RayScene;
 using seampath::geom::Aabb;
 using seampath::geom::TriangleMesh;
 using seampath::geom::Vec3;

@@ -63,7 +63,7 @@ TEST(VisibleOcclusion, TallWallHidesTheFloorBehindItFromTheCamera) {
   // From (0,0,100) the segment to (x, y, 0) crosses x = 50 at height 100·(1 − 50/x): below 40 for
   // x < 83.3, so the floor x ∈ (55, 80), |y| < 20 lies in the wall's shadow.
   const auto mesh = floor_and_wall(40);
-  const RayScene scene(mesh);
+  const seampath::raycast::RayScene scene(mesh);
   const auto s = sample_visible_surface(scene, mesh, top_camera(20000));
   ASSERT_TRUE(s.has_value()) << s.error().message;
   EXPECT_EQ(count_in(*s, 55, 80, 0, 20), 0);
@@ -76,7 +76,7 @@ TEST(VisibleOcclusion, SecondCentreKeepsOnlyWhatBothSee) {
   // at (−200, 0, 20) the segment to (x, y, 0), x ∈ (55, 100], crosses x = 50 below 3.4 mm at
   // |y|·250/(x + 200) < 20, so the floor x ∈ (55, 100), |y| < 15 is seen by the camera only.
   const auto mesh = floor_and_wall(5);
-  const RayScene scene(mesh);
+  const seampath::raycast::RayScene scene(mesh);
   auto o = top_camera(20000);
   const auto camera_only = sample_visible_surface(scene, mesh, o);
   o.second_centre = kProjector;
@@ -101,7 +101,7 @@ TEST(VisibleOcclusion, ThreeFacesOfABoxSeenFromACorner) {
   for (int k = 0; k < 8; ++k) m.vertices.emplace_back(k & 1 ? 10 : 0, k & 2 ? 20 : 0, k & 4 ? 30 : 0);
   m.triangles = {{0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}, {0, 1, 5}, {0, 5, 4},
                  {2, 6, 7}, {2, 7, 3}, {0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}};
-  const RayScene scene(m);
+  const seampath::raycast::RayScene scene(m);
   const Vec3 eye(-50, 45, 60), target(5, 10, 15);
   const Vec3 z = (target - eye).normalized(), x = z.cross(Vec3::UnitZ()).normalized(), y = z.cross(x);
   Eigen::Matrix3d R;

@@ -61,7 +61,7 @@ VisibilityOptions with_view(std::variant<PerspectiveView, OrthographicView> view
 class VisibleBox : public ::testing::Test {
  protected:
   geom::TriangleMesh mesh = box();
-  RayScene scene{mesh};
+  seampath::raycast::RayScene scene{mesh};
 };
 
 void expect_on_face_x0(const VisibleSurface& s) {
@@ -116,7 +116,7 @@ TEST(VisibleSurface, UniformByAreaAcrossManyTiles) {
   m.vertices.push_back({50, 50, -5});
   m.triangles.emplace_back(1, 0, static_cast<int>(m.vertices.size()) - 1);  // under the floor, facing away
   m.triangles.emplace_back(0, 0, 1);                                         // degenerate
-  const RayScene scene(m);
+  const seampath::raycast::RayScene scene(m);
   const std::size_t n = 20000;
   const auto s = sample_visible_surface(scene, m, with_view(OrthographicView{Vec3(0, 0, -1)}, n));
   ASSERT_TRUE(s.has_value());

@@ -1,6 +1,6 @@
 // Expectations are written out by hand (JSON literals, pointers, messages), not derived from the
 // code under test.
-#include "seampath/geometry/json_codec.hpp"
+#include "seampath/geometry_json/json_codec.hpp"
 
 #include <cmath>
 #include <limits>

@@ -8,11 +8,11 @@
 
 #include <gtest/gtest.h>
 
-#include "seampath/cad/mesh_loading.hpp"
+#include "seampath/mesh/mesh_loading.hpp"
 #include "seampath/registration/icp.hpp"
 #include "seampath/registration/residuals.hpp"
-#include "seampath/scan/cloud_io.hpp"
-#include "seampath/scan/cloud_merge.hpp"
+#include "seampath/cloud/cloud_io.hpp"
+#include "seampath/cloud/normals.hpp"
 #include "test_parts.hpp"
 
 namespace seampath::registration {
@@ -22,7 +22,7 @@ using geom::Vec3;
 const std::string kData = SEAMPATH_DATA_DIR;
 
 geom::PointCloud read(const std::string& path, std::size_t stride = 1) {
-  auto r = scan::read_cloud(test::read_file(path), scan::CloudFormat::detect, 1000);
+  auto r = cloud::read_cloud(test::read_file(path), cloud::CloudFormat::detect, 1000);
   EXPECT_TRUE(r) << path << ": " << r.error().message;
   if (stride == 1) return r->cloud;
   geom::PointCloud out;
@@ -66,7 +66,7 @@ void report(const char* what, const IcpResult& r, const Eigen::Isometry3d& truth
 TEST(BunnyData, PclPairBun4OntoBun0) {
   const geom::PointCloud scan_cloud = read(kData + "/pcl_bunny/bun0.pcd");
   geom::PointCloud cad = read(kData + "/pcl_bunny/bun4.pcd");
-  scan::estimate_normals(cad, {.k_neighbours = 10});
+  cloud::estimate_normals(cad, {.k_neighbours = 10});
   Eigen::Matrix4d M;
   M << 0.826350588, -0.010600376, 0.563056248, -52.021100, 0.004136681, 0.999910111, 0.012753743, -0.383981,
       -0.563140830, -0.008209879, 0.826320158, -10.922300, 0, 0, 0, 1;
@@ -97,7 +97,7 @@ TEST(BunnyData, StanfordBun045OntoBun000) {
   const auto surface = ScanSurface::from_cloud(read(kData + "/bunny/bun000.ply"));
   ASSERT_TRUE(surface);
   geom::PointCloud cad = read(kData + "/bunny/bun045.ply", 3);
-  scan::estimate_normals(cad, {.k_neighbours = 10});
+  cloud::estimate_normals(cad, {.k_neighbours = 10});
   const Eigen::Isometry3d truth = conf_pose("bun000.ply").inverse() * conf_pose("bun045.ply");
   IcpOptions o;
   o.max_correspondence_mm = 10;
@@ -113,7 +113,7 @@ TEST(BunnyData, StanfordBun045OntoBun000) {
 }
 
 TEST(BunnyData, ZipperMeshOntoBun045) {
-  auto mesh = cad::load_mesh(test::read_file(kData + "/bunny/bun_zipper.ply"), {.format = "ply", .units = cad::Units::m});
+  auto mesh = mesh::load_mesh(test::read_file(kData + "/bunny/bun_zipper.ply"), {.format = "ply", .units = geom::Units::m});
   ASSERT_TRUE(mesh) << mesh.error().message;
   const Eigen::Isometry3d T_common_045 = conf_pose("bun045.ply");
   const Eigen::Isometry3d truth = T_common_045.inverse();  // CAD (common frame) → bun045

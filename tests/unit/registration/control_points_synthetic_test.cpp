@@ -19,12 +19,12 @@ namespace {
 
 using geom::Vec3;
 
-std::vector<cad::ControlPointFrames> frames(const std::vector<std::pair<Vec3, Vec3>>& weld_and_u, double standoff) {
-  std::vector<cad::ControlPointInput> in;
+std::vector<path::ControlPointFrames> frames(const std::vector<std::pair<Vec3, Vec3>>& weld_and_u, double standoff) {
+  std::vector<path::ControlPointInput> in;
   for (const auto& [p2, u] : weld_and_u) in.push_back({p2 - standoff * u.normalized(), p2});
-  auto path = cad::build_path(in, {});
+  auto path = path::build_path(in, {});
   EXPECT_TRUE(path) << path.error().message;
-  return path ? *path : std::vector<cad::ControlPointFrames>{};
+  return path ? *path : std::vector<path::ControlPointFrames>{};
 }
 
 // A 60 × 60 mm grid (1 mm pitch) of the plane through `origin` with rotation `R` (normal R·z).

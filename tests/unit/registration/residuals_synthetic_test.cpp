@@ -62,8 +62,8 @@ TEST_P(StripeScan, ControlPointBetweenStripes) {
   const geom::Vec3 u = geom::Vec3(0.3, 0, -1).normalized();
   // 1.5 mm before the plane along u, midway between the stripes y = 48 and y = 51.
   const geom::Vec3 p2 = geom::Vec3(50, 49.5, 0) - 1.5 * u;
-  const std::vector<cad::ControlPointInput> in{{p2 - 30 * u, p2}};
-  const auto cps = cad::build_path(in, {});
+  const std::vector<path::ControlPointInput> in{{p2 - 30 * u, p2}};
+  const auto cps = path::build_path(in, {});
   ASSERT_TRUE(cps);
   const auto moved = translate_control_points(*cps, Eigen::Isometry3d::Identity(), *surface);
   ASSERT_TRUE(moved);

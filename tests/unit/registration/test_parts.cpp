@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "seampath/cad/ray_scene.hpp"
+#include "seampath/raycast/ray_scene.hpp"
 #include "seampath/cad/visible_surface.hpp"
 
 namespace seampath::registration::test {
@@ -36,7 +36,7 @@ geom::TriangleMesh plate_part(bool gusset) {
 
 geom::PointCloud visible_sample(const geom::TriangleMesh& mesh, const Vec3& direction, std::size_t n,
                                 std::uint64_t seed) {
-  const cad::RayScene scene(mesh);
+  const raycast::RayScene scene(mesh);
   cad::VisibilityOptions o;
   o.view = cad::OrthographicView{direction.normalized(), 256, 256};
   o.max_points = n;

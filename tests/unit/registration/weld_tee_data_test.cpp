@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include "seampath/cad/mesh_loading.hpp"
+#include "seampath/mesh/mesh_loading.hpp"
 #include "seampath/registration/icp.hpp"
 #include "seampath/registration/residuals.hpp"
-#include "seampath/scan/cloud_io.hpp"
+#include "seampath/cloud/cloud_io.hpp"
 #include "test_parts.hpp"
 
 namespace seampath::registration {
@@ -19,9 +19,9 @@ using geom::Vec3;
 const std::string kDir = std::string(SEAMPATH_DATA_DIR) + "/weld_tee/";
 
 TEST(WeldTeeData, CadOntoTableScanFromNominal) {
-  auto mesh = cad::load_mesh(test::read_file(kDir + "8in10in_tee_01.ply"), {.format = "ply", .units = cad::Units::m});
+  auto mesh = mesh::load_mesh(test::read_file(kDir + "8in10in_tee_01.ply"), {.format = "ply", .units = geom::Units::m});
   ASSERT_TRUE(mesh) << mesh.error().message;
-  auto read = scan::read_cloud(test::read_file(kDir + "table_8in10in_tee_x0y24.pcd"), scan::CloudFormat::detect, 1000);
+  auto read = cloud::read_cloud(test::read_file(kDir + "table_8in10in_tee_x0y24.pcd"), cloud::CloudFormat::detect, 1000);
   ASSERT_TRUE(read) << read.error().message;
   Eigen::Isometry3d nominal = Eigen::Isometry3d::Identity();
   nominal.translation() = Vec3(0, -609.6, 25.4);

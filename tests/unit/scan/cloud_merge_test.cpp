@@ -1,5 +1,6 @@
 // Normals, voxel averaging and patch merge (with and without ICP) on synthetic clouds with
 // known answers, and on PCL's bunny pair with its known transform.
+#include "seampath/cloud/downsample.hpp"
 #include "seampath/scan/cloud_merge.hpp"
 
 #include <algorithm>
@@ -10,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "seampath/scan/cloud_io.hpp"
+#include "seampath/cloud/cloud_io.hpp"
 
 namespace seampath::scan {
 namespace {
@@ -26,10 +27,10 @@ geom::PointCloud plane_grid(int n, double step, double x0, double height) {
 
 TEST(CloudNormals, PlaneNormalsFaceTheViewpoint) {
   geom::PointCloud c = plane_grid(20, 1.0, -10.0, 0.0);
-  estimate_normals(c, {.k_neighbours = 12, .viewpoint = {3, -4, 200}});
+  cloud::estimate_normals(c, {.k_neighbours = 12, .viewpoint = {3, -4, 200}});
   ASSERT_TRUE(c.has_normals());
   for (const geom::Vec3& n : c.normals) EXPECT_NEAR((n - geom::Vec3(0, 0, 1)).norm(), 0.0, 1e-9);
-  estimate_normals(c, {.k_neighbours = 12, .viewpoint = {0, 0, -50}});
+  cloud::estimate_normals(c, {.k_neighbours = 12, .viewpoint = {0, 0, -50}});
   for (const geom::Vec3& n : c.normals) EXPECT_NEAR((n - geom::Vec3(0, 0, -1)).norm(), 0.0, 1e-9);
 }
 
@@ -37,7 +38,7 @@ TEST(CloudVoxel, DenseTenByTenGridAtOneMillimetre) {
   // 0.1 mm spacing over [0.05, 9.95]²: every 1 mm voxel of the 10 × 10 mm square holds 100 points.
   geom::PointCloud c = plane_grid(100, 0.1, 0.05, 0.0);
   c.normals.assign(c.points.size(), geom::Vec3(0, 0, 1));
-  const geom::PointCloud d = voxel_downsample(c, 1.0);
+  const geom::PointCloud d = cloud::voxel_downsample(c, 1.0);
   EXPECT_EQ(d.points.size(), 100u);
   ASSERT_TRUE(d.has_normals());
   for (std::size_t i = 0; i < d.points.size(); ++i) {
@@ -54,7 +55,7 @@ TEST(CloudVoxel, DenseTenByTenGridAtOneMillimetre) {
 TEST(CloudVoxel, FarOutPointsDoNotMergeAcrossTheOrigin) {
   geom::PointCloud c;
   c.points = {{1e30, 0, 0}, {-1e30, 0, 0}, {0.5, 0.5, 0.5}};
-  const geom::PointCloud d = voxel_downsample(c, 1.0);
+  const geom::PointCloud d = cloud::voxel_downsample(c, 1.0);
   ASSERT_EQ(d.points.size(), 3u);
   EXPECT_EQ(d.points[0].x(), 1e30);
   EXPECT_EQ(d.points[1].x(), -1e30);
@@ -104,7 +105,7 @@ geom::PointCloud read_data(const std::string& relative) {
   std::ifstream in(std::string(SEAMPATH_DATA_DIR) + "/" + relative, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
-  auto r = read_cloud(s.str(), CloudFormat::detect, 1000.0);
+  auto r = cloud::read_cloud(s.str(), cloud::CloudFormat::detect, 1000.0);
   EXPECT_TRUE(r.has_value()) << relative;
   return r ? r->cloud : geom::PointCloud{};
 }

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "seampath/scan/cloud_io.hpp"
+#include "seampath/cloud/cloud_io.hpp"
 #include "seampath/scan/organised_mesh.hpp"
 
 namespace seampath::scan {
@@ -57,7 +57,7 @@ std::vector<std::int32_t> expected_cells() {
 TEST(OrganisedCloud, PcdKeepsEachKeptPointsGridCell) {
   for (const char* data : {"ascii", "binary"}) {
     SCOPED_TRACE(data);
-    const auto r = read_cloud(pcd(data, kWidth, kHeight), CloudFormat::detect, 1.0);
+    const auto r = cloud::read_cloud(pcd(data, kWidth, kHeight), cloud::CloudFormat::detect, 1.0);
     ASSERT_TRUE(r.has_value()) << r.error().message;
     EXPECT_EQ(r->declared_points, 20u);
     EXPECT_EQ(r->dropped_non_finite, 2u);
@@ -78,14 +78,14 @@ TEST(OrganisedCloud, PcdKeepsEachKeptPointsGridCell) {
 }
 
 TEST(OrganisedCloud, UnorganisedInputsHaveNoGrid) {
-  const auto one_row = read_cloud(pcd("ascii", 20, 1), CloudFormat::pcd, 1.0);
+  const auto one_row = cloud::read_cloud(pcd("ascii", 20, 1), cloud::CloudFormat::pcd, 1.0);
   ASSERT_TRUE(one_row.has_value()) << one_row.error().message;
   EXPECT_EQ(one_row->cloud.points.size(), 18u);
   EXPECT_FALSE(one_row->grid.has_value());
-  EXPECT_FALSE(read_cloud("0 0 1\n1 0 1\n0 1 1\n", CloudFormat::xyz, 1.0)->grid.has_value());
-  EXPECT_FALSE(read_cloud("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+  EXPECT_FALSE(cloud::read_cloud("0 0 1\n1 0 1\n0 1 1\n", cloud::CloudFormat::xyz, 1.0)->grid.has_value());
+  EXPECT_FALSE(cloud::read_cloud("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
                           "property float z\nend_header\n0 0 1\n",
-                          CloudFormat::ply, 1.0)
+                          cloud::CloudFormat::ply, 1.0)
                    ->grid.has_value());
 }
 
@@ -96,7 +96,7 @@ TEST(OrganisedCloud, UnorganisedInputsHaveNoGrid) {
 //   c = 3: r0 → 2, r1 → 2, r2 → 1 (hole at (3, 4))
 // 11 triangles, or 11 + 6 = 17 with a limit above the step.
 TEST(OrganisedCloud, MeshHasTwoTrianglesPerFullCellAndDoesNotBridgeTheStep) {
-  const auto r = read_cloud(pcd("binary", kWidth, kHeight), CloudFormat::pcd, 1.0);
+  const auto r = cloud::read_cloud(pcd("binary", kWidth, kHeight), cloud::CloudFormat::pcd, 1.0);
   ASSERT_TRUE(r.has_value() && r->grid.has_value());
   const geom::TriangleMesh mesh = organised_mesh(r->cloud, *r->grid);
   EXPECT_EQ(mesh.vertices, r->cloud.points);  // the cloud's points, index for index
@@ -112,7 +112,7 @@ TEST(OrganisedCloud, MeshHasTwoTrianglesPerFullCellAndDoesNotBridgeTheStep) {
 
 // The faces agree with the normals the cloud carries, or face the viewpoint without any.
 TEST(OrganisedCloud, MeshIsWoundTowardsTheNormals) {
-  const auto r = read_cloud(pcd("ascii", kWidth, kHeight), CloudFormat::pcd, 1.0);
+  const auto r = cloud::read_cloud(pcd("ascii", kWidth, kHeight), cloud::CloudFormat::pcd, 1.0);
   ASSERT_TRUE(r.has_value() && r->grid.has_value());
   ASSERT_TRUE(r->cloud.has_normals());
   auto faces = [&](const geom::PointCloud& cloud, const geom::Vec3& viewpoint) {

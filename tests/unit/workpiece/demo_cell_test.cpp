@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "seampath/cad/ray_scene.hpp"
+#include "seampath/raycast/ray_scene.hpp"
 #include "seampath/scan/simulator.hpp"
 #include "seampath/scan/stripe_decoder.hpp"
 
@@ -18,7 +18,7 @@ using namespace seampath;
 TEST(DemoCell, PicksHitTheNominalSeam) {
   const workpiece::DemoCell cell = workpiece::tjoint_demo_cell(false);
   const geom::TriangleMesh cad = geom::transformed(workpiece::tjoint_mesh({}), cell.T_base_nominal);
-  const cad::RayScene scene(cad);
+  const raycast::RayScene scene(cad);
   ASSERT_EQ(cell.picks.size(), 3u);
   for (std::size_t i = 0; i < cell.picks.size(); ++i) {
     const auto hit = scene.intersect({cell.picks[i].origin, cell.picks[i].direction});

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "seampath/cad/picking.hpp"
-#include "seampath/cad/tool_frames.hpp"
+#include "seampath/path/tool_frames.hpp"
 #include "seampath/cad/visible_surface.hpp"
 #include "seampath/registration/verify.hpp"
 #include "seampath/scan/simulator.hpp"
@@ -26,16 +26,16 @@ struct Outcome {
 Outcome run_demo(bool deformed) {
   const workpiece::DemoCell cell = workpiece::tjoint_demo_cell(deformed);
   const geom::TriangleMesh cad = geom::transformed(workpiece::tjoint_mesh({}), cell.T_base_nominal);
-  const cad::RayScene cad_scene(cad);
+  const raycast::RayScene cad_scene(cad);
 
-  std::vector<cad::Ray> rays;
+  std::vector<raycast::Ray> rays;
   for (const auto& r : cell.picks) rays.push_back({r.origin, r.direction});
-  std::vector<cad::ControlPointInput> inputs;
+  std::vector<path::ControlPointInput> inputs;
   for (const cad::Pick& p : cad::pick(cad_scene, cad, rays)) {
     EXPECT_TRUE(p.hit);
     inputs.push_back({p.p1, p.p2});
   }
-  auto frames = cad::build_path(inputs, {});
+  auto frames = path::build_path(inputs, {});
   EXPECT_TRUE(frames);
 
   // The CAD as the scanner's camera sees it (S: camera at (Dp, 0, Ds) looking along −x, image

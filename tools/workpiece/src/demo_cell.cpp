@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "seampath/geometry/json_codec.hpp"
+#include "seampath/geometry_json/json_codec.hpp"
 #include "seampath/scan/simulator.hpp"
 
 namespace seampath::workpiece {

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "seampath/geometry/ply.hpp"
+#include "seampath/cloud/ply_writer.hpp"
 #include "seampath/workpiece/demo_cell.hpp"
 #include "seampath/workpiece/tjoint.hpp"
 
@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
     }
   }
   std::string bytes;
-  if (kind == "tjoint") bytes = seampath::geom::encode_ply(seampath::workpiece::tjoint_mesh(part));
+  if (kind == "tjoint") bytes = seampath::cloud::encode_ply(seampath::workpiece::tjoint_mesh(part));
   else if (kind == "cell") bytes = seampath::workpiece::to_json(seampath::workpiece::tjoint_demo_cell(deformed)).dump(2) + "\n";
   else return usage();
   std::ofstream file(out, std::ios::binary);

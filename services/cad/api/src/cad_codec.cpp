@@ -10,14 +10,14 @@
 
 #include "cad_problems.hpp"
 #include "seampath/http/problem.hpp"
-#include "seampath/geometry/json_codec.hpp"
+#include "seampath/geometry_json/json_codec.hpp"
 
 namespace seampath::cad_api {
 namespace {
 
 http::Response codec_problem(const geom::FieldError& e) { return field_problem(e.pointer, e.message); }
 
-nlohmann::json encode_tool_pose(const geom::Vec3& position, const cad::ToolFrame& f) {
+nlohmann::json encode_tool_pose(const geom::Vec3& position, const path::ToolFrame& f) {
   nlohmann::json matrix = nlohmann::json::array();
   for (int r = 0; r < 3; ++r) matrix.push_back({f.rotation(r, 0), f.rotation(r, 1), f.rotation(r, 2)});
   constexpr double deg = 180.0 / std::numbers::pi;
@@ -41,7 +41,7 @@ tl::expected<cad::PinholeCamera, http::Response> decode_camera(const nlohmann::j
   return camera;
 }
 
-tl::expected<std::vector<cad::Ray>, http::Response> decode_binary_rays(std::string_view bytes, std::size_t max_rays) {
+tl::expected<std::vector<raycast::Ray>, http::Response> decode_binary_rays(std::string_view bytes, std::size_t max_rays) {
   constexpr std::size_t kRayBytes = 6 * sizeof(double);
   static_assert(std::endian::native == std::endian::little, "binary rays are little-endian");
   if (bytes.empty() || bytes.size() % kRayBytes != 0) {
@@ -50,7 +50,7 @@ tl::expected<std::vector<cad::Ray>, http::Response> decode_binary_rays(std::stri
   }
   const std::size_t n = bytes.size() / kRayBytes;
   if (n > max_rays) return tl::make_unexpected(http::problem_response(413, fmt::format("{} rays exceed the limit of {}.", n, max_rays)));
-  std::vector<cad::Ray> out(n);
+  std::vector<raycast::Ray> out(n);
   for (std::size_t i = 0; i < n; ++i) {
     double v[6];
     std::memcpy(v, bytes.data() + i * kRayBytes, kRayBytes);
@@ -65,8 +65,8 @@ tl::expected<std::vector<cad::Ray>, http::Response> decode_binary_rays(std::stri
   return out;
 }
 
-tl::expected<std::vector<cad::Ray>, http::Response> decode_rays(const nlohmann::json& rays, const std::string& base) {
-  std::vector<cad::Ray> out;
+tl::expected<std::vector<raycast::Ray>, http::Response> decode_rays(const nlohmann::json& rays, const std::string& base) {
+  std::vector<raycast::Ray> out;
   out.reserve(rays.size());
   for (std::size_t i = 0; i < rays.size(); ++i) {
     const auto& r = rays[i];
@@ -155,8 +155,8 @@ std::string encode_picks(const std::vector<cad::Pick>& picks) {
   return fmt::to_string(out);
 }
 
-nlohmann::json encode_control_point(std::size_t index, const cad::ControlPointInput& input,
-                                    const cad::ControlPointFrames& f) {
+nlohmann::json encode_control_point(std::size_t index, const path::ControlPointInput& input,
+                                    const path::ControlPointFrames& f) {
   return {{"index", index},
           {"p1", geom::encode_point(input.p1)},
           {"p2", geom::encode_point(input.p2)},

@@ -4,8 +4,8 @@
 
 namespace seampath::cad_api {
 
-http::Response problem_for(const cad::LoadError& e) {
-  using C = cad::LoadErrorCode;
+http::Response problem_for(const mesh::LoadError& e) {
+  using C = mesh::LoadErrorCode;
   switch (e.code) {
     case C::empty_input: return http::problem_response(400, "The mesh is empty: " + e.message);
     case C::unsupported_format: return http::problem_response(415, e.message);
@@ -21,7 +21,7 @@ http::Response problem_for(const cad::LoadError& e) {
   return http::problem_response(p);
 }
 
-http::Response problem_for(const cad::PathError& e, std::string_view list) {
+http::Response problem_for(const path::PathError& e, std::string_view list) {
   std::string pointer(list);
   pointer += '/';
   pointer += std::to_string(e.index);

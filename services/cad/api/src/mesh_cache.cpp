@@ -4,7 +4,7 @@
 
 #include "cad_problems.hpp"
 #include "seampath/artifacts/error_status.hpp"
-#include "seampath/geometry/json_codec.hpp"
+#include "seampath/geometry_json/json_codec.hpp"
 #include "seampath/http/problem.hpp"
 
 namespace seampath::cad_api {
@@ -12,7 +12,7 @@ namespace seampath::cad_api {
 std::string MeshKey::id() const {
   std::string out = artifact.hex();
   out += '-';
-  out += cad::to_string(units);
+  out += geom::to_string(units);
   if (!format.empty()) {
     out += '-';
     out += format;
@@ -38,12 +38,12 @@ std::optional<MeshKey> parse_mesh_id(std::string_view id) {
     rest.remove_suffix(kAt);
   }
   const std::size_t dash = rest.find('-');
-  auto units = cad::parse_units(rest.substr(0, dash));
+  auto units = geom::parse_units(rest.substr(0, dash));
   if (!units) return std::nullopt;
   MeshKey key{*artifact, *units, {}, placement};
   if (dash != std::string_view::npos) {
     key.format = std::string(rest.substr(dash + 1));
-    if (!cad::is_mesh_format(key.format)) return std::nullopt;
+    if (!mesh::is_mesh_format(key.format)) return std::nullopt;
   }
   return key;
 }
@@ -53,8 +53,8 @@ MeshCache::MeshCache(artifacts::ArtifactClient& artifacts, const CadLimits& limi
 
 tl::expected<std::shared_ptr<const CachedMesh>, http::Response> MeshCache::build(const MeshKey& key,
                                                                                  std::string_view bytes) const {
-  cad::LoadOptions options{key.format, key.units, limits_.max_triangles};
-  auto loaded = cad::load_mesh(bytes, options);
+  mesh::LoadOptions options{key.format, key.units, limits_.max_triangles};
+  auto loaded = mesh::load_mesh(bytes, options);
   if (!loaded) return tl::make_unexpected(problem_for(loaded.error()));
   if (key.placement) {
     auto pose = placement_of(*key.placement);
@@ -62,7 +62,7 @@ tl::expected<std::shared_ptr<const CachedMesh>, http::Response> MeshCache::build
     loaded->mesh = geom::transformed(std::move(loaded->mesh), *pose);
   }
   auto mesh = std::make_shared<CachedMesh>(CachedMesh{key, std::move(*loaded), nullptr});
-  mesh->scene = std::make_unique<cad::RayScene>(mesh->loaded.mesh);
+  mesh->scene = std::make_unique<raycast::RayScene>(mesh->loaded.mesh);
   return std::shared_ptr<const CachedMesh>(std::move(mesh));
 }
 

@@ -9,8 +9,8 @@
 
 #include "seampath/artifacts/artifact_client.hpp"
 #include "seampath/artifacts/lru_cache.hpp"
-#include "seampath/cad/mesh_loading.hpp"
-#include "seampath/cad/ray_scene.hpp"
+#include "seampath/mesh/mesh_loading.hpp"
+#include "seampath/raycast/ray_scene.hpp"
 #include "seampath/cad_api/routes.hpp"
 #include "seampath/http/message.hpp"
 
@@ -18,7 +18,7 @@ namespace seampath::cad_api {
 
 struct MeshKey {
   artifacts::ArtifactId artifact;
-  cad::Units units = cad::Units::mm;
+  geom::Units units = geom::Units::mm;
   std::string format;  // empty: detected
   // The nominal placement of a library part in the cell (base ← model), stored as a JSON pose
   // artifact so that the id stays stateless: any instance can rebuild the placed mesh from it.
@@ -29,8 +29,8 @@ std::optional<MeshKey> parse_mesh_id(std::string_view id);
 
 struct CachedMesh {
   MeshKey key;
-  cad::LoadedMesh loaded;
-  std::unique_ptr<cad::RayScene> scene;
+  mesh::LoadedMesh loaded;
+  std::unique_ptr<raycast::RayScene> scene;
 };
 
 class MeshCache {

@@ -5,8 +5,8 @@
 #include "cad_problems.hpp"
 #include "mesh_cache.hpp"
 #include "seampath/artifacts/error_status.hpp"
-#include "seampath/geometry/json_codec.hpp"
-#include "seampath/geometry/ply.hpp"
+#include "seampath/geometry_json/json_codec.hpp"
+#include "seampath/cloud/ply_writer.hpp"
 #include "seampath/http/problem.hpp"
 #include "seampath/imaging/png.hpp"
 #include "seampath/service/json_request.hpp"
@@ -37,7 +37,7 @@ nlohmann::json encode_summary(const CachedMesh& m) {
   const auto& r = m.loaded.report;
   nlohmann::json out = {{"mesh_id", m.key.id()},
                         {"artifact", m.key.artifact.str()},
-                        {"units", cad::to_string(m.key.units)},
+                        {"units", geom::to_string(m.key.units)},
                         {"vertices", r.vertices},
                         {"triangles", r.triangles},
                         {"bbox", geom::encode_aabb(m.loaded.mesh.bbox())},
@@ -58,15 +58,15 @@ http::Response created(const CachedMesh& m) {
 }  // namespace
 
 tl::expected<MeshKey, http::Response> CadService::key_from_raw(const http::Request& req, std::string_view media_type) {
-  MeshKey key{*artifacts::ArtifactId::from_hex(std::string(64, '0')), cad::Units::mm, {}, std::nullopt};
+  MeshKey key{*artifacts::ArtifactId::from_hex(std::string(64, '0')), geom::Units::mm, {}, std::nullopt};
   if (auto units = req.query_param("units")) {
-    auto parsed = cad::parse_units(*units);
+    auto parsed = geom::parse_units(*units);
     if (!parsed) return tl::make_unexpected(http::problem_response(400, "Query parameter units must be mm, m or in."));
     key.units = *parsed;
   }
   std::string format = req.query_param("format") ? std::string(*req.query_param("format"))
-                                                 : cad::format_from_media_type(media_type);
-  if (!format.empty() && !cad::is_mesh_format(format)) {
+                                                 : mesh::format_from_media_type(media_type);
+  if (!format.empty() && !mesh::is_mesh_format(format)) {
     return tl::make_unexpected(http::problem_response(415, "Unsupported mesh format '" + format + "'."));
   }
   key.format = std::move(format);
@@ -79,7 +79,7 @@ http::Response CadService::load(http::Request& req) {
     auto body = service::parse_json_request(req, "cad-mesh-request.schema.json");
     if (!body) return body.error();
     MeshKey key{*artifacts::ArtifactId::parse((*body)["artifact"].get<std::string>()),
-                *cad::parse_units(body->value("units", "mm")), body->value("format", ""), std::nullopt};
+                *geom::parse_units(body->value("units", "mm")), body->value("format", ""), std::nullopt};
     if (body->contains("pose")) {
       // Checked here (unit quaternion, finite) and stored in a canonical form, so that the same
       // placement gives the same mesh id.
@@ -128,7 +128,7 @@ http::Response CadService::pick(http::Request& req) {
   // Bulk rays may come as binary (DESIGN.md §1: bulk data travels in its own format), which
   // skips the JSON parse and schema walk that dominate a 10,000-ray JSON request.
   const bool binary = req.headers.get("content-type") == kBinaryRaysMediaType;
-  tl::expected<std::vector<cad::Ray>, http::Response> rays;
+  tl::expected<std::vector<raycast::Ray>, http::Response> rays;
   if (binary) {
     rays = decode_binary_rays(req.body, kMaxPickRays);
   } else {
@@ -148,7 +148,7 @@ http::Response CadService::path(http::Request& req) {
   if (!body) return body.error();
   auto mesh = mesh_of(req);
   if (!mesh) return mesh.error();
-  std::vector<cad::ControlPointInput> points;
+  std::vector<path::ControlPointInput> points;
   const std::string list = body->contains("rays") ? "/rays" : "/points";
   if (body->contains("rays")) {
     auto rays = decode_rays((*body)["rays"], "/rays");
@@ -169,17 +169,17 @@ http::Response CadService::path(http::Request& req) {
       points.push_back({*p1, *p2});
     }
   }
-  cad::PathOptions options;
+  path::PathOptions options;
   if (body->contains("approach")) {
     const auto& a = (*body)["approach"];
-    if (a.value("mode", "bbox") == "offset") options.approach = cad::ApproachMode::offset;
+    if (a.value("mode", "bbox") == "offset") options.approach = path::ApproachMode::offset;
     options.offset_mm = a.value("offset_mm", options.offset_mm);
   }
-  auto frames = cad::build_path(points, options);
+  auto frames = path::build_path(points, options);
   if (!frames) return problem_for(frames.error(), list);
   nlohmann::json out = nlohmann::json::array();
   for (std::size_t i = 0; i < frames->size(); ++i) out.push_back(encode_control_point(i, points[i], (*frames)[i]));
-  return service::json_ok(200, {{"approach_mode", options.approach == cad::ApproachMode::offset ? "offset" : "bbox"},
+  return service::json_ok(200, {{"approach_mode", options.approach == path::ApproachMode::offset ? "offset" : "bbox"},
                                 {"control_points", std::move(out)}});
 }
 
@@ -192,7 +192,7 @@ http::Response CadService::visible(http::Request& req) {
   if (!options) return options.error();
   auto surface = cad::sample_visible_surface(*(*mesh)->scene, (*mesh)->loaded.mesh, *options);
   if (!surface) return problem_for(surface.error());
-  auto cloud = artifacts_.put(geom::encode_ply(surface->samples), "application/x-ply");
+  auto cloud = artifacts_.put(cloud::encode_ply(surface->samples), "application/x-ply");
   if (!cloud) return artifacts::problem_for(cloud.error());
   nlohmann::json out = {{"cloud", cloud->id.str()},
                         {"count", surface->samples.points.size()},

@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "ray_parallel.hpp"
+#include "seampath/raycast/ray_batches.hpp"
 
 namespace seampath::cad {
 namespace {
@@ -18,7 +18,7 @@ using geom::Vec3;
 // prefetches the block's face normals together (one cache miss each on a large mesh).
 constexpr std::size_t kBlock = 64;
 
-Pick to_pick(const Ray& ray, const RayHit& hit, const geom::Aabb& box, const geom::TriangleMesh& mesh) {
+Pick to_pick(const raycast::Ray& ray, const raycast::RayHit& hit, const geom::Aabb& box, const geom::TriangleMesh& mesh) {
   Pick pick;
   if (!hit.hit) return pick;
   // A ray missing the box cannot hit a triangle inside it: reported as a miss even if float
@@ -39,9 +39,9 @@ Pick to_pick(const Ray& ray, const RayHit& hit, const geom::Aabb& box, const geo
   return pick;
 }
 
-void pick_block(const RayScene& scene, const geom::TriangleMesh& mesh, const geom::Aabb& box,
-                std::span<const Ray> rays, Pick* out) {
-  RayHit hits[kBlock];
+void pick_block(const raycast::RayScene& scene, const geom::TriangleMesh& mesh, const geom::Aabb& box,
+                std::span<const raycast::Ray> rays, Pick* out) {
+  raycast::RayHit hits[kBlock];
   // Search from the ray origin, not from t_enter: a hit exactly on the box face must count.
   scene.intersect_into(rays, std::span(hits, rays.size()));
   if (mesh.face_normals.size() == mesh.triangles.size())
@@ -52,7 +52,7 @@ void pick_block(const RayScene& scene, const geom::TriangleMesh& mesh, const geo
 
 }  // namespace
 
-std::optional<std::pair<double, double>> ray_box_interval(const Ray& ray, const geom::Aabb& box) {
+std::optional<std::pair<double, double>> ray_box_interval(const raycast::Ray& ray, const geom::Aabb& box) {
   if (box.empty()) return std::nullopt;
   double t_enter = 0;  // clamped: the part of the line behind the origin is not on the ray
   double t_exit = std::numeric_limits<double>::infinity();
@@ -73,7 +73,7 @@ std::optional<std::pair<double, double>> ray_box_interval(const Ray& ray, const 
   return std::pair{t_enter, t_exit};
 }
 
-std::vector<Pick> pick(const RayScene& scene, const geom::TriangleMesh& mesh, std::span<const Ray> rays,
+std::vector<Pick> pick(const raycast::RayScene& scene, const geom::TriangleMesh& mesh, std::span<const raycast::Ray> rays,
                        unsigned threads) {
   // The scene keeps the box of the mesh it was built from: a single click on a large mesh must
   // not rescan its vertices. The count check catches a scene paired with another mesh.
@@ -81,17 +81,17 @@ std::vector<Pick> pick(const RayScene& scene, const geom::TriangleMesh& mesh, st
     throw std::invalid_argument("pick: the scene was built from a different mesh");
   std::vector<Pick> picks(rays.size());
   const geom::Aabb& box = scene.bounds();
-  detail::parallel_chunks(rays.size(), threads, [&](std::size_t begin, std::size_t end) {
+  raycast::parallel_ray_chunks(rays.size(), threads, [&](std::size_t begin, std::size_t end) {
     for (std::size_t b = begin; b < end; b += kBlock)
       pick_block(scene, mesh, box, rays.subspan(b, std::min(kBlock, end - b)), picks.data() + b);
   });
   return picks;
 }
 
-Ray unproject(const PinholeCamera& camera, double u, double v) {
+raycast::Ray unproject(const PinholeCamera& camera, double u, double v) {
   // OpenCV pinhole: pixel (u, v) ↔ camera-frame direction ((u − cx)/fx, (v − cy)/fy, 1).
   const Vec3 d_camera((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1.0);
-  return Ray{camera.pose.position, (camera.pose.to_isometry().linear() * d_camera).normalized()};
+  return raycast::Ray{camera.pose.position, (camera.pose.to_isometry().linear() * d_camera).normalized()};
 }
 
 }  // namespace seampath::cad

@@ -1,14 +1,12 @@
 // The depth image of a view (visible_surface.hpp): one ray per pixel centre, first hit exact.
 //
-// Primary rays are coherent, so they go to Embree as 4×4-pixel packets (rtcIntersect16) with the
-// COHERENT context flag, on the RayScene's own scene (RayScene::embree_scene). RayScene has no
-// coherent-ray entry point: on the 1M-triangle bench one 1024² image took 57 ms this way against
-// 115 ms through RayScene::intersect_into in the same 4×4 order (91 ms without the flag) and
-// 227 ms one RayScene::intersect per pixel (one thread each). Embree picks the triangle in float;
-// t is then recomputed in double against that triangle, as RayScene does.
-#include <embree3/rtcore.h>
-
+// Primary rays are coherent, so they go to Embree as 4×4-pixel packets with the COHERENT flag
+// (RayScene::intersect_coherent): about half the time of RayScene::intersect_into on the
+// 1M-triangle bench. Embree picks the triangle in float; t is then recomputed in double against
+// that triangle, as RayScene does.
+#include <array>
 #include <cmath>
+#include <span>
 #include <limits>
 
 #include "visible_parallel.hpp"
@@ -33,7 +31,7 @@ double refined_t(const geom::TriangleMesh& mesh, unsigned triangle, const Vec3& 
 
 }  // namespace
 
-DepthImage render_depth(const RayScene& scene, const geom::TriangleMesh& mesh, const ViewGeometry& view,
+DepthImage render_depth(const raycast::RayScene& scene, const geom::TriangleMesh& mesh, const ViewGeometry& view,
                         unsigned threads) {
   DepthImage image;
   image.width = view.width;
@@ -50,49 +48,30 @@ DepthImage render_depth(const RayScene& scene, const geom::TriangleMesh& mesh, c
   }
   const float t_far = view.perspective && view.far_mm < 1e30 ? static_cast<float>(view.far_mm)
                                                              : std::numeric_limits<float>::infinity();
-  auto* rtc_scene = static_cast<RTCScene>(scene.embree_scene());
   const std::size_t blocks_w = (w + kSide - 1) / kSide, blocks = blocks_w * ((h + kSide - 1) / kSide);
 
   parallel_tiles(blocks, blocks_w, threads, [&](std::size_t begin, std::size_t end) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    alignas(64) RTCRayHit16 rh;
-    alignas(64) int valid[16];
-    Vec3 origin[16], direction[16];
-    std::size_t pixel[16];
+    std::array<raycast::Ray, kSide * kSide> rays;
+    std::array<raycast::PacketHit, kSide * kSide> hits;
+    std::array<std::size_t, kSide * kSide> pixel;
     for (std::size_t b = begin; b < end; ++b) {
-      for (int k = 0; k < 16; ++k) {
+      std::size_t n = 0;  // the block's pixels inside the image
+      for (int k = 0; k < kSide * kSide; ++k) {
         const std::size_t c = (b % blocks_w) * kSide + k % kSide, r = (b / blocks_w) * kSide + k / kSide;
-        valid[k] = c < w && r < h ? -1 : 0;
-        pixel[k] = r * w + c;
+        if (c >= w || r >= h) continue;
+        pixel[n] = r * w + c;
         const double cd = static_cast<double>(c), rd = static_cast<double>(r);
         if (view.perspective) {  // camera-frame direction ((c − cx)/fx, (r − cy)/fy, 1): t is the z depth
-          origin[k] = view.origin;
-          direction[k] = R * Vec3((cd - view.cx) / view.fx, (rd - view.cy) / view.fy, 1.0);
+          rays[n] = {view.origin, R * Vec3((cd - view.cx) / view.fx, (rd - view.cy) / view.fy, 1.0)};
         } else {
-          origin[k] = image.plane_origin + cd * image.pixel_right + rd * image.pixel_down - margin * R.col(2);
-          direction[k] = R.col(2);
+          rays[n] = {image.plane_origin + cd * image.pixel_right + rd * image.pixel_down - margin * R.col(2), R.col(2)};
         }
-        rh.ray.org_x[k] = static_cast<float>(origin[k].x());
-        rh.ray.org_y[k] = static_cast<float>(origin[k].y());
-        rh.ray.org_z[k] = static_cast<float>(origin[k].z());
-        rh.ray.dir_x[k] = static_cast<float>(direction[k].x());
-        rh.ray.dir_y[k] = static_cast<float>(direction[k].y());
-        rh.ray.dir_z[k] = static_cast<float>(direction[k].z());
-        rh.ray.tnear[k] = 0;
-        rh.ray.tfar[k] = t_far;
-        rh.ray.time[k] = 0;
-        rh.ray.mask[k] = 0xFFFFFFFFu;
-        rh.ray.id[k] = 0;
-        rh.ray.flags[k] = 0;
-        rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        ++n;
       }
-      rtcIntersect16(valid, rtc_scene, &context, &rh);
-      for (int k = 0; k < 16; ++k) {
-        if (!valid[k] || rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-        const double t = refined_t(mesh, rh.hit.primID[k], origin[k], direction[k], rh.ray.tfar[k]);
+      scene.intersect_coherent(std::span(rays).first(n), t_far, std::span(hits).first(n));
+      for (std::size_t k = 0; k < n; ++k) {
+        if (!hits[k].hit) continue;
+        const double t = refined_t(mesh, hits[k].triangle, rays[k].origin, rays[k].direction, hits[k].t);
         if (view.perspective) {  // a surface in front of near still hides what lies behind it
           if (t >= view.near_mm && t <= view.far_mm) image.depth_mm[pixel[k]] = static_cast<float>(t);
         } else {

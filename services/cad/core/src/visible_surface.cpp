@@ -50,23 +50,23 @@ Vec3 unit_normal(const geom::TriangleMesh& mesh, std::uint32_t t, Vec3* a = null
 }
 
 // Nothing on the open segment from `from` to p, short of p by the gap explained above.
-bool sees(const RayScene& scene, const ViewGeometry& view, const Vec3& from, const Vec3& p, const Vec3& n) {
+bool sees(const raycast::RayScene& scene, const ViewGeometry& view, const Vec3& from, const Vec3& p, const Vec3& n) {
   const Vec3 d = p - from;
   const double len = d.norm();
   const double cos = std::max(std::abs(n.dot(d)) / len, kMinCos);
   const double gap = kRelativeGap * len + kFloatGap * view.float_scale_mm / cos;
-  return gap < len && !scene.occluded(Ray{from, d}, 0, 1 - gap / len);
+  return gap < len && !scene.occluded(raycast::Ray{from, d}, 0, 1 - gap / len);
 }
 
 // Facing every centre is already guaranteed by the candidate cull (AreaSampler::weight).
-bool visible(const RayScene& scene, const ViewGeometry& view, const std::optional<Vec3>& second, const Vec3& p,
+bool visible(const raycast::RayScene& scene, const ViewGeometry& view, const std::optional<Vec3>& second, const Vec3& p,
              const Vec3& n) {
   if (view.perspective) {
     if (!detail::in_view(view, p) || !sees(scene, view, view.origin, p, n)) return false;
   } else {  // backwards from the point, against the viewing direction, out of the box
     const Vec3 back = -view.direction();
     const double gap = kRelativeGap * view.diagonal_mm + kFloatGap * view.float_scale_mm / std::max(std::abs(n.dot(back)), kMinCos);
-    if (scene.occluded(Ray{p, back}, gap, std::numeric_limits<double>::infinity())) return false;
+    if (scene.occluded(raycast::Ray{p, back}, gap, std::numeric_limits<double>::infinity())) return false;
   }
   return !second || sees(scene, view, *second, p, n);
 }
@@ -74,7 +74,7 @@ bool visible(const RayScene& scene, const ViewGeometry& view, const std::optiona
 // Turns a batch of draws into tested candidates: draws are grouped by tile (counting sort), each
 // tile with draws is re-weighed once, and its draws are resolved and ray-tested in parallel.
 // The result depends only on the draws, never on the thread count.
-void resolve(const AreaSampler& sampler, const RayScene& scene, const geom::TriangleMesh& mesh, const ViewGeometry& view,
+void resolve(const AreaSampler& sampler, const raycast::RayScene& scene, const geom::TriangleMesh& mesh, const ViewGeometry& view,
              const std::optional<Vec3>& second, unsigned threads, const std::vector<Draw>& draws,
              std::vector<Candidate>& out) {
   std::vector<std::uint32_t> tile(draws.size()), start(sampler.tiles() + 1, 0), order(draws.size());
@@ -108,7 +108,7 @@ tl::unexpected<VisibilityError> fail(VisibilityErrorCode code, const char* what)
 
 }  // namespace
 
-tl::expected<VisibleSurface, VisibilityError> sample_visible_surface(const RayScene& scene,
+tl::expected<VisibleSurface, VisibilityError> sample_visible_surface(const raycast::RayScene& scene,
                                                                       const geom::TriangleMesh& mesh,
                                                                       const VisibilityOptions& options) {
   if (scene.triangle_count() != mesh.triangles.size())  // a caller's bug, not a request's

@@ -6,7 +6,7 @@
 
 #include <tl/expected.hpp>
 
-#include "seampath/cad/ray_scene.hpp"
+#include "seampath/raycast/ray_scene.hpp"
 #include "seampath/cad/visible_surface.hpp"
 
 namespace seampath::cad::detail {
@@ -38,7 +38,7 @@ bool in_view(const ViewGeometry& view, const geom::Vec3& p);
 std::uint8_t frustum_outcode(const ViewGeometry& view, const geom::Vec3& p);
 
 // visible_depth.cpp; `scene` built from `mesh`.
-DepthImage render_depth(const RayScene& scene, const geom::TriangleMesh& mesh, const ViewGeometry& view,
+DepthImage render_depth(const raycast::RayScene& scene, const geom::TriangleMesh& mesh, const ViewGeometry& view,
                         unsigned threads);
 
 }  // namespace seampath::cad::detail

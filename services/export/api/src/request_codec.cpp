@@ -1,6 +1,6 @@
 #include "request_codec.hpp"
 
-#include "seampath/geometry/json_codec.hpp"
+#include "seampath/geometry_json/json_codec.hpp"
 
 namespace seampath::export_api {
 namespace {

@@ -1,6 +1,6 @@
 #include "seampath/orchestrator/job_result.hpp"
 
-#include "seampath/geometry/json_codec.hpp"
+#include "seampath/geometry_json/json_codec.hpp"
 
 namespace seampath::orchestrator {
 namespace {

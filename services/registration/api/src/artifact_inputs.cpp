@@ -2,9 +2,9 @@
 
 #include "problems.hpp"
 #include "seampath/artifacts/error_status.hpp"
-#include "seampath/cad/mesh_loading.hpp"
+#include "seampath/mesh/mesh_loading.hpp"
 #include "seampath/http/problem.hpp"
-#include "seampath/scan/cloud_io.hpp"
+#include "seampath/cloud/cloud_io.hpp"
 
 namespace seampath::registration_api {
 namespace {
@@ -40,7 +40,7 @@ tl::expected<CloudArtifact, http::Response> read_cloud_artifact(artifacts::Artif
                                                                 const RegistrationLimits& limits) {
   auto blob = fetch_artifact(artifacts, id, pointer);
   if (!blob) return tl::unexpected(blob.error());
-  auto read = scan::read_cloud(blob->bytes, scan::CloudFormat::detect, 1.0);
+  auto read = cloud::read_cloud(blob->bytes, cloud::CloudFormat::detect, 1.0);
   if (!read) return tl::unexpected(http::field_problem(pointer, read.error().message));
   if (read->cloud.points.size() > limits.max_points)
     return tl::unexpected(too_many(pointer, read->cloud.points.size(), limits.max_points, "points"));
@@ -65,10 +65,10 @@ tl::expected<ScanRead, http::Response> read_scan_surface(artifacts::ArtifactClie
   }
   auto blob = fetch_artifact(artifacts, id, pointer);
   if (!blob) return tl::unexpected(blob.error());
-  cad::LoadOptions load;
+  mesh::LoadOptions load;
   load.max_triangles = 2 * limits.max_points;  // a grid mesh has about two triangles per vertex
-  auto loaded = cad::load_mesh(blob->bytes, load);
-  if (!loaded && loaded.error().code == cad::LoadErrorCode::too_many_triangles)
+  auto loaded = mesh::load_mesh(blob->bytes, load);
+  if (!loaded && loaded.error().code == mesh::LoadErrorCode::too_many_triangles)
     return tl::unexpected(http::problem_response(413, loaded.error().message, {{pointer, loaded.error().message}}));
   if (!loaded) return tl::unexpected(http::field_problem(pointer, loaded.error().message));
   if (loaded->mesh.vertices.size() > limits.max_points)

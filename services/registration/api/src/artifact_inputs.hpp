@@ -46,7 +46,7 @@ struct ScanRead {
 };
 
 // The scan as a ScanSurface: a cloud artifact, or (mesh = true) a scanned-mesh artifact in any
-// format cad::load_mesh reads. Core errors through problem_for with `pointer`.
+// format mesh::load_mesh reads. Core errors through problem_for with `pointer`.
 tl::expected<ScanRead, http::Response> read_scan_surface(artifacts::ArtifactClient& artifacts,
                                                                           const artifacts::ArtifactId& id, bool mesh,
                                                                           const std::string& pointer,

@@ -1,18 +1,18 @@
 #include "control_point_codec.hpp"
 
-#include "seampath/geometry/json_codec.hpp"
+#include "seampath/geometry_json/json_codec.hpp"
 #include "seampath/http/problem.hpp"
 
 namespace seampath::registration_api {
 namespace {
 
-using Decoded = tl::expected<cad::ControlPointFrames, geom::FieldError>;
+using Decoded = tl::expected<path::ControlPointFrames, geom::FieldError>;
 
-cad::ToolFrame frame_of(const Eigen::Quaterniond& q) {
-  cad::ToolFrame f;
+path::ToolFrame frame_of(const Eigen::Quaterniond& q) {
+  path::ToolFrame f;
   f.rotation = q.toRotationMatrix();
   f.quaternion = geom::canonical_sign(q);
-  f.angles = cad::angles_from_rotation(f.rotation);
+  f.angles = path::angles_from_rotation(f.rotation);
   return f;
 }
 
@@ -27,7 +27,7 @@ constexpr Members kMinimal{"/approach", "/retreat", "/orientation"};
 
 Decoded decode_element(const nlohmann::json& j, const std::string& at, const Members& m) {
   auto point = [&](const std::string& member) { return geom::decode_point(j.at(nlohmann::json::json_pointer(member)), at + member); };
-  cad::ControlPointFrames f;
+  path::ControlPointFrames f;
   auto p2 = point("/p2");
   if (!p2) return tl::unexpected(p2.error());
   auto u = point("/u");
@@ -51,9 +51,9 @@ Decoded decode_element(const nlohmann::json& j, const std::string& at, const Mem
 
 }  // namespace
 
-tl::expected<std::vector<cad::ControlPointFrames>, http::Response> decode_control_points(const nlohmann::json& list,
+tl::expected<std::vector<path::ControlPointFrames>, http::Response> decode_control_points(const nlohmann::json& list,
                                                                                           const std::string& base) {
-  std::vector<cad::ControlPointFrames> out;
+  std::vector<path::ControlPointFrames> out;
   out.reserve(list.size());
   for (std::size_t k = 0; k < list.size(); ++k) {
     const std::string at = base + "/" + std::to_string(k);

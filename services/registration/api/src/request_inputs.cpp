@@ -1,6 +1,6 @@
 #include "request_inputs.hpp"
 
-#include "seampath/geometry/json_codec.hpp"
+#include "seampath/geometry_json/json_codec.hpp"
 #include "seampath/http/problem.hpp"
 
 namespace seampath::registration_api {

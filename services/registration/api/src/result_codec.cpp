@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "seampath/geometry/json_codec.hpp"
+#include "seampath/geometry_json/json_codec.hpp"
 
 namespace seampath::registration_api {
 namespace {

@@ -8,7 +8,7 @@
 #include "request_inputs.hpp"
 #include "result_codec.hpp"
 #include "seampath/artifacts/error_status.hpp"
-#include "seampath/geometry/ply.hpp"
+#include "seampath/cloud/ply_writer.hpp"
 #include "seampath/http/problem.hpp"
 #include "seampath/service/json_request.hpp"
 #include "service.hpp"
@@ -32,8 +32,8 @@ registration::VerifyOptions verify_options(const nlohmann::json& body, const reg
 std::string residual_ply(const geom::PointCloud& cad_sample, const registration::VerifyResult& r) {
   const geom::PointCloud registered = geom::transformed(cad_sample, r.icp.T_scan_cad);
   std::vector<float> residual(r.residuals.distance_mm.begin(), r.residuals.distance_mm.end());
-  const geom::PlyScalarColumn columns[] = {{"residual_mm", std::span<const float>(residual)}};
-  return geom::encode_ply(registered, columns);
+  const cloud::PlyScalarColumn columns[] = {{"residual_mm", std::span<const float>(residual)}};
+  return cloud::encode_ply(registered, columns);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// Coarse alignment: voxel-downsample both clouds (scan::voxel_downsample), PCA normals
-// (scan::estimate_normals), FPFH, then SampleConsensusPrerejective. Only this file sees PCL.
+// Coarse alignment: voxel-downsample both clouds (cloud::voxel_downsample), PCA normals
+// (cloud::estimate_normals), FPFH, then SampleConsensusPrerejective. Only this file sees PCL.
 // GCC 12 false positive -Warray-bounds in Eigen's umeyama (SSE load of a Vector3f), instantiated
 // by PCL's SVD estimator: silenced for this translation unit only, as in scan's cloud_icp.cpp.
 #pragma GCC diagnostic ignored "-Warray-bounds"
@@ -16,7 +16,8 @@
 #include <pcl/search/kdtree.h>
 
 #include "seampath/registration/icp.hpp"
-#include "seampath/scan/cloud_merge.hpp"
+#include "seampath/cloud/downsample.hpp"
+#include "seampath/cloud/normals.hpp"
 #include "validation.hpp"
 
 namespace seampath::registration {
@@ -40,8 +41,8 @@ Cloud::Ptr to_pcl(const geom::PointCloud& c) {
 
 // Downsampled, with normals from the downsampled neighbourhood (the FPFH needs consistent ones).
 geom::PointCloud prepare(const geom::PointCloud& in, double voxel, const geom::Vec3& viewpoint) {
-  geom::PointCloud c = scan::voxel_downsample(geom::PointCloud{in.points, {}}, voxel);
-  scan::estimate_normals(c, {.k_neighbours = 10, .viewpoint = viewpoint});
+  geom::PointCloud c = cloud::voxel_downsample(geom::PointCloud{in.points, {}}, voxel);
+  cloud::estimate_normals(c, {.k_neighbours = 10, .viewpoint = viewpoint});
   return c;
 }
 

@@ -10,7 +10,7 @@
 namespace seampath::registration {
 
 tl::expected<std::vector<TranslatedControlPoint>, Error> translate_control_points(
-    std::span<const cad::ControlPointFrames> points, const Eigen::Isometry3d& T, const ScanSurface& scan,
+    std::span<const path::ControlPointFrames> points, const Eigen::Isometry3d& T, const ScanSurface& scan,
     const ControlPointOptions& options) {
   if (auto ok = validate_rigid(T, "transform"); !ok) return tl::unexpected(ok.error());
   if (!(options.search_mm > 0) || !std::isfinite(options.search_mm))

@@ -195,7 +195,7 @@ tl::expected<ScanSurface, Error> ScanSurface::from_mesh(geom::TriangleMesh mesh,
   impl->mesh = std::move(mesh);
   build_tree(*impl, *box, options.threads);
   build_mesh_extras(*impl);
-  impl->rays = std::make_unique<cad::RayScene>(*impl->mesh);
+  impl->rays = std::make_unique<raycast::RayScene>(*impl->mesh);
   impl->max_lateral = options.max_lateral_mm > 0 ? options.max_lateral_mm : 3 * impl->spacing;
   return ScanSurface(std::move(impl));
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Private: what a ScanSurface holds, shared by scan_surface.cpp, surface_mesh.cpp and
+// Private: what a ScanSurface holds, shared by scan_surface.cpp, surface_query.cpp and
 // surface_line.cpp.
 #include <atomic>
 #include <cstdint>
@@ -14,7 +14,7 @@
 
 #include <nanoflann.hpp>
 
-#include "seampath/cad/ray_scene.hpp"
+#include "seampath/raycast/ray_scene.hpp"
 #include "seampath/registration/scan_surface.hpp"
 
 namespace seampath::registration {
@@ -75,13 +75,6 @@ class BoundedKnn {
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointsAdaptor>,
                                                    PointsAdaptor, 3, std::size_t>;
 
-// Exact closest point on the mesh within radius (Embree point query over the RayScene's BVH).
-struct MeshClosest {
-  bool found = false;
-  geom::Vec3 point = geom::Vec3::Zero();
-  std::uint32_t triangle = 0;
-};
-MeshClosest closest_on_mesh(const ScanSurface::Impl& s, const geom::Vec3& p, double radius);
 }  // namespace detail
 
 struct ScanSurface::Impl {
@@ -89,7 +82,7 @@ struct ScanSurface::Impl {
   geom::PointCloud input;                  // the scan as given, where cloud holds its surfels
   double surfel_mm = 0;                    // their voxel edge (0: no surfels)
   std::optional<geom::TriangleMesh> mesh;  // with face normals
-  std::unique_ptr<cad::RayScene> rays;     // mesh only
+  std::unique_ptr<raycast::RayScene> rays;  // mesh only: rays and exact closest points
   geom::Vec3 origin = geom::Vec3::Zero();  // the tree's points are (p − origin) in float
   // The k-d tree: one over all points, or, for a big scan, two built in parallel over the halves
   // either side of the median along the longest axis (nanoflann 1.4 builds single-threaded, and

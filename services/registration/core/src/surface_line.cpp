@@ -1,5 +1,5 @@
 // The line through a registered weld point along its approach vector, crossed with the scanned
-// surface (paper §6). Mesh: exact ray casting both ways (cad::RayScene). Cloud: each scan point
+// surface (paper §6). Mesh: exact ray casting both ways (raycast::RayScene). Cloud: each scan point
 // near the line offers the crossing of the line with its local plane, valid if that crossing lies
 // within its neighbourhood (so at a fillet seam a point of one plate does not vote for the other
 // plate's plane); the nearest valid crossing wins, and the final point is the crossing with the
@@ -23,7 +23,7 @@ constexpr double kMinCosine = 0.2;  // a plane within ~78° of the line is too g
 LineHit cross_mesh(const ScanSurface::Impl& s, const Vec3& p, const Vec3& d, double search) {
   LineHit best;
   for (const double sign : {1.0, -1.0}) {
-    const cad::RayHit h = s.rays->intersect(cad::Ray{p, sign * d}, 0, search);
+    const raycast::RayHit h = s.rays->intersect(raycast::Ray{p, sign * d}, 0, search);
     if (h.hit && (!best.hit || h.t < std::abs(best.t)))
       best = LineHit{true, sign * h.t, p + sign * h.t * d, h.normal};
   }

@@ -16,19 +16,19 @@ SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm, std::size_t hin
   const Impl& s = *impl_;
   SurfaceMatch m;
   if (s.mesh) {
-    const detail::MeshClosest c = detail::closest_on_mesh(s, p, gate_mm);
-    if (!c.found) return m;
-    const Vec3& n = s.mesh->face_normals[c.triangle];
-    const Vec3 d = p - c.point;
+    const std::optional<raycast::ClosestPoint> c = s.rays->closest_point(p, gate_mm);
+    if (!c) return m;
+    const Vec3& n = s.mesh->face_normals[c->triangle];
+    const Vec3 d = p - c->point;
     // Past the border of the scanned mesh the closest point is on a boundary edge, off to the side.
     if ((d - d.dot(n) * n).norm() > s.max_lateral) return m;
-    const auto& tri = s.mesh->triangles[c.triangle];
+    const auto& tri = s.mesh->triangles[c->triangle];
     std::size_t best = static_cast<std::size_t>(tri[0]);
     for (int j = 1; j < 3; ++j) {
       const auto v = static_cast<std::size_t>(tri[j]);
-      if ((s.cloud.points[v] - c.point).squaredNorm() < (s.cloud.points[best] - c.point).squaredNorm()) best = v;
+      if ((s.cloud.points[v] - c->point).squaredNorm() < (s.cloud.points[best] - c->point).squaredNorm()) best = v;
     }
-    return SurfaceMatch{true, c.point, n, d.norm(), best};
+    return SurfaceMatch{true, c->point, n, d.norm(), best};
   }
   // The nearest point's plane, unless a point a little further lies on another surface (another
   // normal) that passes closer: near an edge the very nearest point may lie on the other face.

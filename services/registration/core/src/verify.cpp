@@ -7,7 +7,7 @@
 namespace seampath::registration {
 
 tl::expected<VerifyResult, Error> verify(const geom::PointCloud& cad_sample, const ScanSurface& scan,
-                                         std::span<const cad::ControlPointFrames> control_points,
+                                         std::span<const path::ControlPointFrames> control_points,
                                          const Eigen::Isometry3d& T_init, const VerifyOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   VerifyResult out;

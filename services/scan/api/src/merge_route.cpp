@@ -8,8 +8,8 @@
 
 #include "request_helpers.hpp"
 #include "seampath/artifacts/error_status.hpp"
-#include "seampath/geometry/json_codec.hpp"
-#include "seampath/geometry/ply.hpp"
+#include "seampath/geometry_json/json_codec.hpp"
+#include "seampath/cloud/ply_writer.hpp"
 #include "seampath/http/problem.hpp"
 #include "seampath/scan/cloud_merge.hpp"
 #include "seampath/service/json_request.hpp"
@@ -69,7 +69,7 @@ http::Response merge_patches(const http::Request& req, artifacts::ArtifactClient
     reports[k]["fitness_mm2"] = p.fitness_mm2;
   }
 
-  auto ref = artifacts.put(geom::encode_ply(merged.cloud), "application/x-ply");
+  auto ref = artifacts.put(cloud::encode_ply(merged.cloud), "application/x-ply");
   if (!ref) return artifacts::problem_for(ref.error());
   return service::json_ok(200, {{"cloud", ref->id.str()},
                                 {"points", merged.cloud.points.size()},

@@ -1,18 +1,18 @@
 #include "request_helpers.hpp"
 
 #include "seampath/artifacts/error_status.hpp"
-#include "seampath/cad/mesh_loading.hpp"
-#include "seampath/geometry/json_codec.hpp"
+#include "seampath/mesh/mesh_loading.hpp"
+#include "seampath/geometry_json/json_codec.hpp"
 #include "seampath/http/problem.hpp"
 
 namespace seampath::scan_api {
 namespace {
 
-scan::CloudFormat cloud_format(const std::string& name) {  // the schema allows these three
-  if (name == "ply") return scan::CloudFormat::ply;
-  if (name == "pcd") return scan::CloudFormat::pcd;
-  if (name == "xyz") return scan::CloudFormat::xyz;
-  return scan::CloudFormat::detect;
+cloud::CloudFormat cloud_format(const std::string& name) {  // the schema allows these three
+  if (name == "ply") return cloud::CloudFormat::ply;
+  if (name == "pcd") return cloud::CloudFormat::pcd;
+  if (name == "xyz") return cloud::CloudFormat::xyz;
+  return cloud::CloudFormat::detect;
 }
 
 }  // namespace
@@ -26,10 +26,10 @@ tl::expected<Eigen::Isometry3d, http::Response> optional_pose(const nlohmann::js
   return *pose;
 }
 
-tl::expected<scan::CloudRead, http::Response> read_cloud_input(artifacts::ArtifactClient& artifacts,
+tl::expected<cloud::CloudRead, http::Response> read_cloud_input(artifacts::ArtifactClient& artifacts,
                                                                const nlohmann::json& spec,
                                                                const std::string& at) {
-  const double mm_per_unit = cad::mm_per_unit(*cad::parse_units(spec.value("units", "mm")));  // schema: mm, m, in
+  const double mm_per_unit = geom::mm_per_unit(*geom::parse_units(spec.value("units", "mm")));  // schema: mm, m, in
   const std::string id = spec["cloud"].get<std::string>();
   auto blob = artifacts.get(*artifacts::ArtifactId::parse(id));  // schema: an id
   if (!blob && blob.error().code == artifacts::ErrorCode::not_found) {
@@ -38,7 +38,7 @@ tl::expected<scan::CloudRead, http::Response> read_cloud_input(artifacts::Artifa
                                                  {{at + "/cloud", "no such artifact"}}));
   }
   if (!blob) return tl::unexpected(artifacts::problem_for(blob.error()));
-  auto read = scan::read_cloud(blob->bytes, cloud_format(spec.value("format", "")), mm_per_unit);
+  auto read = cloud::read_cloud(blob->bytes, cloud_format(spec.value("format", "")), mm_per_unit);
   if (!read) return tl::unexpected(http::field_problem(at + "/cloud", read.error().message));
   return std::move(*read);
 }

@@ -11,7 +11,7 @@
 
 #include "seampath/artifacts/artifact_client.hpp"
 #include "seampath/http/message.hpp"
-#include "seampath/scan/cloud_io.hpp"
+#include "seampath/cloud/cloud_io.hpp"
 
 namespace seampath::scan_api {
 
@@ -28,7 +28,7 @@ tl::expected<Eigen::Isometry3d, http::Response> optional_pose(const nlohmann::js
 // spec["cloud"] fetched and parsed with spec's optional "format" (default: detect) and "units"
 // (default mm); 404 naming at/cloud for a missing artifact, other store errors as
 // artifacts::problem_for, 422 naming at/cloud for bytes that are no cloud.
-tl::expected<scan::CloudRead, http::Response> read_cloud_input(artifacts::ArtifactClient& artifacts,
+tl::expected<cloud::CloudRead, http::Response> read_cloud_input(artifacts::ArtifactClient& artifacts,
                                                                const nlohmann::json& spec,
                                                                const std::string& at);
 

@@ -8,11 +8,12 @@
 #include "merge_route.hpp"
 #include "request_helpers.hpp"
 #include "seampath/artifacts/error_status.hpp"
-#include "seampath/geometry/json_codec.hpp"
-#include "seampath/geometry/ply.hpp"
+#include "seampath/geometry_json/json_codec.hpp"
+#include "seampath/cloud/ply_writer.hpp"
 #include "seampath/http/problem.hpp"
 #include "seampath/imaging/png.hpp"
-#include "seampath/cad/mesh_loading.hpp"
+#include "seampath/mesh/mesh_loading.hpp"
+#include "seampath/cloud/normals.hpp"
 #include "seampath/scan/cloud_merge.hpp"
 #include "seampath/scan/organised_mesh.hpp"
 #include "seampath/scan/simulator.hpp"
@@ -37,7 +38,7 @@ http::Response problem_for(const scan::DecodeError& e) {
 
 // Normals where absent (PCA, oriented towards the sensor), then into the base frame.
 geom::PointCloud finish_cloud(geom::PointCloud cloud, const Eigen::Isometry3d& T_base_sensor) {
-  if (!cloud.has_normals()) scan::estimate_normals(cloud);
+  if (!cloud.has_normals()) cloud::estimate_normals(cloud);
   return geom::transformed(std::move(cloud), T_base_sensor);
 }
 
@@ -51,10 +52,10 @@ std::string encode_decoded_ply(const geom::PointCloud& cloud, const scan::Decode
     row.push_back(p.row);
     col.push_back(p.col);
   }
-  const geom::PlyScalarColumn columns[] = {{"stripe", std::span<const std::int32_t>(stripe)},
+  const cloud::PlyScalarColumn columns[] = {{"stripe", std::span<const std::int32_t>(stripe)},
                                            {"row", std::span<const float>(row)},
                                            {"col", std::span<const std::int32_t>(col)}};
-  return geom::encode_ply(cloud, columns);
+  return cloud::encode_ply(cloud, columns);
 }
 
 class ScanRoutes {
@@ -92,7 +93,7 @@ class ScanRoutes {
 
     auto cloud_ref = artifacts_.put(encode_decoded_ply(cloud, *decoded), "application/x-ply");
     if (!cloud_ref) return artifacts::problem_for(cloud_ref.error());
-    auto mesh_ref = artifacts_.put(geom::encode_ply(mesh), "application/x-ply");
+    auto mesh_ref = artifacts_.put(cloud::encode_ply(mesh), "application/x-ply");
     if (!mesh_ref) return artifacts::problem_for(mesh_ref.error());
     nlohmann::json report = {{"stripes_found", decoded->stripes_found},
                              {"segments_rejected", decoded->segments_rejected},
@@ -124,9 +125,9 @@ class ScanRoutes {
     if (!hand_eye) return field_problem(hand_eye.error().pointer, hand_eye.error().message);
     auto blob = artifacts_.get(*artifacts::ArtifactId::parse((*body)["mesh"].get<std::string>()));
     if (!blob) return artifacts::problem_for(blob.error());
-    cad::LoadOptions load;
-    load.units = *cad::parse_units(body->value("units", "mm"));
-    auto mesh = cad::load_mesh(blob->bytes, load);
+    mesh::LoadOptions load;
+    load.units = *geom::parse_units(body->value("units", "mm"));
+    auto mesh = mesh::load_mesh(blob->bytes, load);
     if (!mesh) return field_problem("/mesh", mesh.error().message);
 
     scan::SimulationOptions options;
@@ -166,12 +167,12 @@ class ScanRoutes {
     std::optional<geom::TriangleMesh> mesh;
     if (read->grid) mesh = scan::organised_mesh(cloud, *read->grid, scan::kDefaultMaxDepthJumpMm, pose->translation());
     const double total_ms = ms_since(start);
-    auto ref = artifacts_.put(geom::encode_ply(cloud), "application/x-ply");
+    auto ref = artifacts_.put(cloud::encode_ply(cloud), "application/x-ply");
     if (!ref) return artifacts::problem_for(ref.error());
     nlohmann::json out = {{"cloud", ref->id.str()}, {"points", cloud.points.size()}};
     nlohmann::json report = {{"dropped_non_finite", read->dropped_non_finite}, {"timing_ms", {{"total", total_ms}}}};
     if (mesh) {
-      auto mesh_ref = artifacts_.put(geom::encode_ply(*mesh), "application/x-ply");
+      auto mesh_ref = artifacts_.put(cloud::encode_ply(*mesh), "application/x-ply");
       if (!mesh_ref) return artifacts::problem_for(mesh_ref.error());
       out["mesh"] = mesh_ref->id.str();
       report["mesh_triangles"] = mesh->triangles.size();

@@ -6,7 +6,7 @@
 
 namespace seampath::scan {
 
-geom::TriangleMesh organised_mesh(const geom::PointCloud& cloud, const OrganisedGrid& grid,
+geom::TriangleMesh organised_mesh(const geom::PointCloud& cloud, const cloud::OrganisedGrid& grid,
                                   double max_jump_mm, const geom::Vec3& viewpoint) {
   geom::TriangleMesh mesh;
   mesh.vertices = cloud.points;

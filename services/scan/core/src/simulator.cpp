@@ -10,7 +10,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "seampath/cad/ray_scene.hpp"
+#include "seampath/raycast/ray_scene.hpp"
 
 namespace seampath::scan {
 
@@ -31,7 +31,7 @@ SimulatedScan simulate(const geom::TriangleMesh& mesh_in, const Calibration& c, 
     // Camera ray of pixel (v, h): the points imaged there are x = Dp − d, y = h·P·d, z = Ds − v·P·d
     // (invert v = (Ds − z)/(P·d), h = y/(P·d)), so with direction (−1, h·P, −v·P) the ray
     // parameter t is the depth d itself.
-    std::vector<cad::Ray> rays(npx);
+    std::vector<raycast::Ray> rays(npx);
     const geom::Vec3 cam(c.Dp, 0, c.Ds);
     for (int r = 0; r < c.height; ++r) {
       for (int col = 0; col < c.width; ++col) {
@@ -39,8 +39,8 @@ SimulatedScan simulate(const geom::TriangleMesh& mesh_in, const Calibration& c, 
         rays[out.index(r, col)] = {cam, geom::Vec3(-1, h * c.P, -v * c.P)};
       }
     }
-    const cad::RayScene scene(mesh);
-    const std::vector<cad::RayHit> hits = scene.intersect(rays, opt.threads);
+    const raycast::RayScene scene(mesh);
+    const std::vector<raycast::RayHit> hits = scene.intersect(rays, opt.threads);
     const geom::Vec3 projector(c.Dp, 0, 0);
     const double spacing_px = c.W / (c.P * c.Dp);         // stripe pitch on the image, rows
     const double sigma_w = opt.stripe_width_px / 2.354820045;  // FWHM → σ
@@ -50,7 +50,7 @@ SimulatedScan simulate(const geom::TriangleMesh& mesh_in, const Calibration& c, 
       out.point_S[i] = p;
       out.depth[i] = hits[i].t;
       // Shadow ray towards the projector centre; the small margin keeps the hit's own triangle out.
-      const cad::Ray shadow{p, projector - p};
+      const raycast::Ray shadow{p, projector - p};
       if (scene.occluded(shadow, 1e-4, 1.0 - 1e-6)) continue;
       out.lit[i] = 1;
       const double n = project(c, p).n;

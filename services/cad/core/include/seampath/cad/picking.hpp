@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "seampath/cad/ray_scene.hpp"
+#include "seampath/raycast/ray_scene.hpp"
 #include "seampath/geometry/types.hpp"
 
 namespace seampath::cad {
@@ -22,14 +22,14 @@ struct Pick {
 };
 
 // Slab test: the [t_enter, t_exit] interval of the ray inside the box, if any (t ≥ 0 only).
-std::optional<std::pair<double, double>> ray_box_interval(const Ray& ray, const geom::Aabb& box);
+std::optional<std::pair<double, double>> ray_box_interval(const raycast::Ray& ray, const geom::Aabb& box);
 
 // p1 = origin + max(t_enter, 0)·d (a ray starting inside the box enters at its origin), with the
 // box of the mesh the scene was built from (RayScene::bounds()); p2 = the scene's refined hit.
 // A ray that misses the box or the triangles gives hit = false. normal = mesh.face_normals[i]
 // when the mesh has them, else RayHit::normal. Parallel over `threads` (0 = one per core).
 // Throws std::invalid_argument when the scene's triangle count differs from the mesh's.
-std::vector<Pick> pick(const RayScene& scene, const geom::TriangleMesh& mesh, std::span<const Ray> rays,
+std::vector<Pick> pick(const raycast::RayScene& scene, const geom::TriangleMesh& mesh, std::span<const raycast::Ray> rays,
                        unsigned threads = 0);
 
 // An HMI click: pixel (u, v) of a pinhole camera (OpenCV convention: z forward, x right, y down;
@@ -38,6 +38,6 @@ struct PinholeCamera {
   geom::Pose pose;
   double fx = 0, fy = 0, cx = 0, cy = 0;
 };
-Ray unproject(const PinholeCamera& camera, double u, double v);
+raycast::Ray unproject(const PinholeCamera& camera, double u, double v);
 
 }  // namespace seampath::cad

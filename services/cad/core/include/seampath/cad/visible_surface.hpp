@@ -26,7 +26,7 @@
 #include <variant>
 #include <vector>
 
-#include "seampath/cad/ray_scene.hpp"
+#include "seampath/raycast/ray_scene.hpp"
 #include "seampath/geometry/types.hpp"
 
 namespace seampath::cad {
@@ -88,7 +88,7 @@ struct VisibilityError {
 
 // `scene` must be built from `mesh` (whose indices RayScene has therefore checked); a scene with
 // another triangle count throws std::invalid_argument.
-tl::expected<VisibleSurface, VisibilityError> sample_visible_surface(const RayScene& scene,
+tl::expected<VisibleSurface, VisibilityError> sample_visible_surface(const raycast::RayScene& scene,
                                                                       const geom::TriangleMesh& mesh,
                                                                       const VisibilityOptions& options);
 

@@ -2,7 +2,7 @@
 // Paper §6: each registered weld point T·p2 moved along its registered approach vector T·u onto
 // the scanned surface (the line through it, both directions, nearest crossing within the search
 // distance), the approach and retreat points moved with it, the tool orientation rotated by T.
-// Control points are cad::ControlPointFrames, as the cad core's build_path produces them.
+// Control points are path::ControlPointFrames, as path::build_path produces them.
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -10,7 +10,7 @@
 #include <Eigen/Geometry>
 #include <tl/expected.hpp>
 
-#include "seampath/cad/tool_frames.hpp"
+#include "seampath/path/tool_frames.hpp"
 #include "seampath/geometry/types.hpp"
 #include "seampath/registration/errors.hpp"
 #include "seampath/registration/scan_surface.hpp"
@@ -39,7 +39,7 @@ struct TranslatedControlPoint {
 // Errors: non_rigid_transform / non_finite (field "transform"), invalid_options (search ≤ 0),
 // non_finite or zero u (field "control_points[k]").
 tl::expected<std::vector<TranslatedControlPoint>, Error> translate_control_points(
-    std::span<const cad::ControlPointFrames> points, const Eigen::Isometry3d& T_scan_cad,
+    std::span<const path::ControlPointFrames> points, const Eigen::Isometry3d& T_scan_cad,
     const ScanSurface& scan, const ControlPointOptions& options = {});
 
 }  // namespace seampath::registration

@@ -1,7 +1,7 @@
 #pragma once
 // The scan as a surface, built once per scan and shared by ICP, residuals and control points
 // (issue 5: "correspondences point-to-surface"). With a scanned mesh, a query returns the exact
-// closest point on its triangles (Embree point query) and rays hit the triangles (cad::RayScene).
+// closest point on its triangles (Embree point query) and rays hit the triangles (raycast::RayScene).
 // Without one, each scan point carries the plane of its k nearest neighbours (centroid + normal,
 // from the scan's normals when it has them, else PCA), and a query returns the foot of the
 // perpendicular on the closest of its nearest points' planes: a sparse stripe scan is then not penalised for the

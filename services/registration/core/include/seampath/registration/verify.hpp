@@ -30,7 +30,7 @@ struct VerifyResult {
 };
 
 tl::expected<VerifyResult, Error> verify(const geom::PointCloud& cad_sample, const ScanSurface& scan,
-                                         std::span<const cad::ControlPointFrames> control_points,
+                                         std::span<const path::ControlPointFrames> control_points,
                                          const Eigen::Isometry3d& T_init = Eigen::Isometry3d::Identity(),
                                          const VerifyOptions& options = {});
 

@@ -1,27 +1,18 @@
 #pragma once
 // Merging scan patches into one cloud in the robot base frame (DESIGN.md §1 scan step, §4 last
 // paragraph: T_base_patch = robot_pose · hand_eye). Optional ICP refinement of each patch
-// against the union of the earlier ones, then voxel averaging. No PCL types leak out.
+// against the union of the earlier ones, then voxel averaging (cloud::voxel_downsample). No PCL
+// types leak out.
 #include <cstddef>
 #include <optional>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include "seampath/cloud/normals.hpp"
 #include "seampath/geometry/types.hpp"
 
 namespace seampath::scan {
-
-struct NormalOptions {
-  int k_neighbours = 12;  // PCA neighbourhood size (points, including the query point)
-  // Normals are flipped to face this point (same frame as the cloud). Default: the cloud frame's
-  // origin, which for a patch in its scanner frame is the sensor.
-  geom::Vec3 viewpoint = geom::Vec3::Zero();
-};
-
-// PCA normal (smallest-eigenvalue eigenvector of the k-NN covariance) of every point, oriented
-// towards options.viewpoint. Replaces any existing normals. Clouds with < 3 points get none.
-void estimate_normals(geom::PointCloud& cloud, const NormalOptions& options = {});
 
 struct Patch {
   geom::PointCloud cloud;  // in the patch's own (scanner) frame, mm
@@ -39,7 +30,7 @@ struct MergeOptions {
   double voxel_mm = 1.0;  // <= 0: no downsampling
   bool refine_icp = false;
   IcpOptions icp;
-  NormalOptions normals;  // used for patches without normals, in their own frame
+  cloud::NormalOptions normals;  // used for patches without normals, in their own frame
 };
 
 struct PatchReport {
@@ -58,9 +49,5 @@ struct MergeResult {
 };
 
 MergeResult merge(const std::vector<Patch>& patches, const MergeOptions& options = {});
-
-// Averages the points (and re-normalised normals, when present) in each voxel of edge voxel_mm.
-// Output order is deterministic (first occurrence of each voxel).
-geom::PointCloud voxel_downsample(const geom::PointCloud& cloud, double voxel_mm);
 
 }  // namespace seampath::scan

@@ -5,20 +5,13 @@
 #include <cstdint>
 #include <vector>
 
+#include "seampath/cloud/organised_grid.hpp"
 #include "seampath/geometry/types.hpp"
 
 namespace seampath::scan {
 
 // Largest depth difference between the corners of a scanned-mesh triangle, by default.
 inline constexpr double kDefaultMaxDepthJumpMm = 2.0;
-
-// Where an organised cloud's kept points lie on its sensor grid (row-major, rows top to bottom
-// as the sensor wrote them): cells[row · width + col] = index into the cloud's points, −1 where
-// that point was dropped (a NaN hole).
-struct OrganisedGrid {
-  int width = 0, height = 0;
-  std::vector<std::int32_t> cells;
-};
 
 // The cloud's points as vertices, index for index (so the mesh lies exactly on the cloud in any
 // frame), two triangles per 2×2 cell of the grid, none with a missing corner or with two corners
@@ -27,7 +20,7 @@ struct OrganisedGrid {
 // most faces agree with the cloud's normals on (with the direction to the viewpoint where it has
 // none): the grid's handedness is the same everywhere, so a per-face choice could only differ at
 // folds, where it would break the mesh's consistent orientation.
-geom::TriangleMesh organised_mesh(const geom::PointCloud& cloud, const OrganisedGrid& grid,
+geom::TriangleMesh organised_mesh(const geom::PointCloud& cloud, const cloud::OrganisedGrid& grid,
                                   double max_jump_mm = kDefaultMaxDepthJumpMm,
                                   const geom::Vec3& viewpoint = geom::Vec3::Zero());
 

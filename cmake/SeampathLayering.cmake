@@ -1,0 +1,50 @@
+# The dependency rule of the libraries, checked at configure time so that a link that breaks it
+# fails the build at once: common → service cores → service APIs → binaries. A common library
+# links only common ones; a service's core links only common libraries; its API (and the
+# orchestrator's steps) links common libraries and its own service's; no service links
+# another's. Headers follow the links (each library's include directory comes with it).
+set(SEAMPATH_SERVICES orchestrator cad scan registration export)
+
+function(seampath_service_of target out)  # "cad" for seampath_cad_core, "" for a common library
+  set(service "")
+  foreach(s IN LISTS SEAMPATH_SERVICES)
+    if(target MATCHES "^seampath_${s}_" OR target STREQUAL "seampath-${s}")
+      set(service ${s})
+    endif()
+  endforeach()
+  set(${out} ${service} PARENT_SCOPE)
+endfunction()
+
+function(seampath_check_layering)
+  set(common ${ARGN})
+  set(libraries ${common})
+  foreach(s IN LISTS SEAMPATH_SERVICES)
+    foreach(kind core api steps)
+      if(TARGET seampath_${s}_${kind})
+        list(APPEND libraries seampath_${s}_${kind})
+      endif()
+    endforeach()
+  endforeach()
+  foreach(target IN LISTS libraries)
+    seampath_service_of(${target} own)
+    get_target_property(links ${target} LINK_LIBRARIES)
+    if(NOT links)
+      set(links "")
+    endif()
+    foreach(dep IN LISTS links)
+      if(NOT dep MATCHES "^seampath_" OR dep STREQUAL "seampath_warnings" OR dep MATCHES "^seampath_(nanoflann|valijson|proto_json)$")
+        continue()  # external libraries and build helpers
+      endif()
+      seampath_service_of(${dep} theirs)
+      if(NOT own AND theirs)
+        message(FATAL_ERROR "layering: common library ${target} links service library ${dep}")
+      elseif(own AND theirs AND NOT theirs STREQUAL own)
+        message(FATAL_ERROR "layering: ${target} (${own}) links ${dep} of another service (${theirs})")
+      elseif(target MATCHES "_core$" AND theirs)
+        message(FATAL_ERROR "layering: service core ${target} links ${dep}; a core links only common libraries")
+      elseif(NOT theirs AND NOT dep IN_LIST common)
+        message(FATAL_ERROR "layering: ${target} links ${dep}, which is neither common nor its own service's")
+      endif()
+    endforeach()
+  endforeach()
+endfunction()

@@ -1,0 +1,2 @@
+file(GLOB SEAMPATH_MESH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+seampath_test(mesh_test LABEL unit SOURCES ${SEAMPATH_MESH_TESTS} DEPS seampath_mesh)
