@@ -2,6 +2,16 @@
 
 #include "seampath/geometry_json/json_codec.hpp"
 
+// The settings' plain groups under their JSON names (export-request.schema.json checks the ranges
+// first); a member left out keeps the core's default. Poses, points and axes need their codecs
+// and pointers, so decode_settings reads those by hand.
+namespace seampath::programs {
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Speeds, approach, weld, retreat)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Blending, weld_mm, transit_mm, weld_cnt, transit_cnt)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Process, seam_data, weld_data, arc_schedule)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FanucFrames, user_frame, user_tool)
+}  // namespace seampath::programs
+
 namespace seampath::export_api {
 namespace {
 
@@ -36,37 +46,16 @@ tl::expected<void, FieldError> decode_settings(const json& s, programs::Settings
     out.work_object.name = w.value("name", out.work_object.name);
     if (auto r = optional_pose(w, "frame", "/settings/work_object", out.work_object.frame); !r) return r;
   }
-  if (s.contains("speeds_mm_s")) {
-    const json& v = s["speeds_mm_s"];
-    out.speeds.approach = v.value("approach", out.speeds.approach);
-    out.speeds.weld = v.value("weld", out.speeds.weld);
-    out.speeds.retreat = v.value("retreat", out.speeds.retreat);
-  }
+  out.speeds = s.value("speeds_mm_s", out.speeds);
   out.joint_speed_percent = s.value("joint_speed_percent", out.joint_speed_percent);
-  if (s.contains("blending")) {
-    const json& b = s["blending"];
-    out.blending.weld_mm = b.value("weld_mm", out.blending.weld_mm);
-    out.blending.transit_mm = b.value("transit_mm", out.blending.transit_mm);
-    out.blending.weld_cnt = b.value("weld_cnt", out.blending.weld_cnt);
-    out.blending.transit_cnt = b.value("transit_cnt", out.blending.transit_cnt);
-  }
-  if (s.contains("process") && s["process"]["arc"].get<bool>()) {
-    const json& p = s["process"];
-    programs::Process process;
-    process.seam_data = p.value("seam_data", process.seam_data);
-    process.weld_data = p.value("weld_data", process.weld_data);
-    process.arc_schedule = p.value("arc_schedule", process.arc_schedule);
-    out.process = process;
-  }
+  out.blending = s.value("blending", out.blending);
+  if (s.contains("process") && s["process"]["arc"].get<bool>()) out.process = s["process"].get<programs::Process>();
   if (s.contains("tool_axes")) {  // the schema allows only the six signed axes
     const json& a = s["tool_axes"];
     if (a.contains("x")) out.tool_axes.x = *programs::parse_axis(a["x"].get<std::string>());
     if (a.contains("z")) out.tool_axes.z = *programs::parse_axis(a["z"].get<std::string>());
   }
-  if (s.contains("fanuc")) {
-    out.fanuc.user_frame = s["fanuc"].value("user_frame", out.fanuc.user_frame);
-    out.fanuc.user_tool = s["fanuc"].value("user_tool", out.fanuc.user_tool);
-  }
+  out.fanuc = s.value("fanuc", out.fanuc);
   return {};
 }
 

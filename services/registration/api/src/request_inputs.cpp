@@ -3,38 +3,27 @@
 #include "seampath/geometry_json/json_codec.hpp"
 #include "seampath/http/problem.hpp"
 
+// The JSON names of the core's ICP options (registration-register-request.schema.json, which
+// checks the ranges first). A member left out keeps the core's default; so do the options the
+// API does not expose (min_points, unit_ratio_limit, …). The first name of an enum is the one an
+// unknown string would map to, which the schema's enum never lets through.
+namespace seampath::registration {
+NLOHMANN_JSON_SERIALIZE_ENUM(IcpMethod, {{IcpMethod::point_to_plane, "point_to_plane"},
+                                         {IcpMethod::point_to_point, "point_to_point"},
+                                         {IcpMethod::symmetric, "symmetric"}})
+NLOHMANN_JSON_SERIALIZE_ENUM(RobustKernel,
+                             {{RobustKernel::huber, "huber"}, {RobustKernel::none, "none"}, {RobustKernel::tukey, "tukey"}})
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(IcpOptions, max_iterations, max_correspondence_mm, kernel,
+                                                kernel_scale_mm, rotation_epsilon_deg, translation_epsilon_mm,
+                                                relative_rmse_epsilon, freeze_weak_directions, sample_points, threads)
+}  // namespace seampath::registration
+
 namespace seampath::registration_api {
 namespace {
 
-using registration::IcpMethod;
-using registration::RobustKernel;
-
-IcpMethod method_of(const std::string& name) {  // the schema allows these three
-  if (name == "point_to_point") return IcpMethod::point_to_point;
-  if (name == "symmetric") return IcpMethod::symmetric;
-  return IcpMethod::point_to_plane;
-}
-
-RobustKernel kernel_of(const std::string& name) {
-  if (name == "none") return RobustKernel::none;
-  if (name == "tukey") return RobustKernel::tukey;
-  return RobustKernel::huber;
-}
-
-registration::IcpOptions icp_options(const nlohmann::json& body) {  // ranges checked by the schema
-  registration::IcpOptions o;
-  o.method = method_of(body.value("method", "point_to_plane"));
-  const nlohmann::json j = body.value("options", nlohmann::json::object());
-  o.max_iterations = j.value("max_iterations", o.max_iterations);
-  o.max_correspondence_mm = j.value("max_correspondence_mm", o.max_correspondence_mm);
-  o.kernel = kernel_of(j.value("kernel", "huber"));
-  o.kernel_scale_mm = j.value("kernel_scale_mm", o.kernel_scale_mm);
-  o.rotation_epsilon_deg = j.value("rotation_epsilon_deg", o.rotation_epsilon_deg);
-  o.translation_epsilon_mm = j.value("translation_epsilon_mm", o.translation_epsilon_mm);
-  o.relative_rmse_epsilon = j.value("relative_rmse_epsilon", o.relative_rmse_epsilon);
-  o.freeze_weak_directions = j.value("freeze_weak_directions", o.freeze_weak_directions);
-  o.sample_points = j.value("sample_points", o.sample_points);
-  o.threads = j.value("threads", o.threads);
+registration::IcpOptions icp_options(const nlohmann::json& body) {
+  auto o = body.value("options", nlohmann::json::object()).get<registration::IcpOptions>();
+  o.method = body.value("method", registration::IcpMethod::point_to_plane);  // a top-level member
   return o;
 }
 

@@ -13,6 +13,11 @@
 #include "seampath/service/json_request.hpp"
 #include "service.hpp"
 
+// The verdict's thresholds under their JSON names (ranges checked by the schema).
+namespace seampath::registration {
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(VerdictOptions, global_rmse_mm, local_rmse_mm, max_correction_mm)
+}  // namespace seampath::registration
+
 namespace seampath::registration_api {
 namespace {
 
@@ -21,10 +26,7 @@ registration::VerifyOptions verify_options(const nlohmann::json& body, const reg
   o.icp = icp;
   o.residual_gate_mm = body.value("residual_gate_mm", 0.0);
   o.control_points.search_mm = body.value("control_point_search_mm", o.control_points.search_mm);
-  const nlohmann::json t = body.value("thresholds", nlohmann::json::object());
-  o.verdict.global_rmse_mm = t.value("global_rmse_mm", o.verdict.global_rmse_mm);
-  o.verdict.local_rmse_mm = t.value("local_rmse_mm", o.verdict.local_rmse_mm);
-  o.verdict.max_correction_mm = t.value("max_correction_mm", o.verdict.max_correction_mm);
+  o.verdict = body.value("thresholds", o.verdict);
   return o;
 }
 

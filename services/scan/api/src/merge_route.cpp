@@ -14,18 +14,17 @@
 #include "seampath/scan/cloud_merge.hpp"
 #include "seampath/service/json_request.hpp"
 
+// The merge options under their JSON names (ranges checked by the schema); members left out keep
+// the core's defaults, and so do the ones the API does not expose (normals, ICP epsilons).
+namespace seampath::scan {
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(IcpOptions, max_correspondence_mm, max_iterations)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(MergeOptions, voxel_mm, refine_icp, icp)
+}  // namespace seampath::scan
+
 namespace seampath::scan_api {
 namespace {
 
-scan::MergeOptions merge_options(const nlohmann::json& body) {  // ranges checked by the schema
-  scan::MergeOptions opt;
-  opt.voxel_mm = body.value("voxel_mm", 1.0);
-  opt.refine_icp = body.value("refine_icp", false);
-  const nlohmann::json icp = body.value("icp", nlohmann::json::object());
-  opt.icp.max_correspondence_mm = icp.value("max_correspondence_mm", opt.icp.max_correspondence_mm);
-  opt.icp.max_iterations = icp.value("max_iterations", opt.icp.max_iterations);
-  return opt;
-}
+scan::MergeOptions merge_options(const nlohmann::json& body) { return body.get<scan::MergeOptions>(); }
 
 }  // namespace
 

@@ -20,6 +20,13 @@
 #include "seampath/scan/stripe_decoder.hpp"
 #include "seampath/service/json_request.hpp"
 
+// The simulator's options under their JSON names (ranges checked by the schema); the pose and the
+// thread count are set by the route.
+namespace seampath::scan {
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SimulationOptions, stripe_width_px, amplitude, ambient, blur_sigma_px,
+                                                noise_sigma, seed)
+}  // namespace seampath::scan
+
 namespace seampath::scan_api {
 namespace {
 
@@ -130,14 +137,7 @@ class ScanRoutes {
     auto mesh = mesh::load_mesh(blob->bytes, load);
     if (!mesh) return field_problem("/mesh", mesh.error().message);
 
-    scan::SimulationOptions options;
-    const auto o = body->value("options", nlohmann::json::object());
-    options.stripe_width_px = o.value("stripe_width_px", options.stripe_width_px);
-    options.amplitude = o.value("amplitude", options.amplitude);
-    options.ambient = o.value("ambient", options.ambient);
-    options.blur_sigma_px = o.value("blur_sigma_px", options.blur_sigma_px);
-    options.noise_sigma = o.value("noise_sigma", options.noise_sigma);
-    options.seed = o.value("seed", options.seed);
+    auto options = body->value("options", nlohmann::json::object()).get<scan::SimulationOptions>();
     options.T_S_mesh = (*robot * *hand_eye).inverse() * T_base_mesh;  // S ← base ← mesh
     options.threads = 0;
     const scan::SimulatedScan sim = scan::simulate(mesh->mesh, calib, options);
