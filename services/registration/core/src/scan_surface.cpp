@@ -31,8 +31,8 @@ constexpr std::size_t kSpacingSamples = 256;  // the real tee scan: 7.34 mm from
 constexpr std::size_t kMaxPlaneK = 64;
 constexpr std::size_t kLeafSize = 10;
 
-// Below this many points one tree (the split and the second thread are not worth it; at 40k
-// points the two halves in parallel took the bunny's whole surface build from 5.4 to 3.1 ms).
+// Below this many points one tree: the split and the second thread are not worth it there (at
+// 40k points, the bunny, the two halves in parallel build the surface in 3.1 ms against 5.4).
 constexpr std::size_t kSplitBuildMin = 20000;
 
 void build_tree(ScanSurface::Impl& s, const geom::Aabb& bounds, unsigned threads) {

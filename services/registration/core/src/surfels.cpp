@@ -23,10 +23,10 @@ using geom::Vec3;
 constexpr int kAxisBits = 19;  // per voxel axis; the 6 bits above hold the normal bin
 constexpr std::uint64_t kAxisMax = (std::uint64_t{1} << kAxisBits) - 1;
 constexpr std::uint64_t kEmpty = ~std::uint64_t{0};  // no key has bit 63 set
-// kSurfelPointsPerThread (surfels.hpp) is 8M: two threads, each with its own table, ran 4–5×
-// slower than one in most runs on this project's VM (1M points: 85–115 ms with both cores busy,
-// against 25–33 ms on one; no page faults, no shared counters, cause not found) and saved at best
-// 7 ms when they did not; the 1M-point /v1/verify went from 141–185 to 72 ms cold.
+// kSurfelPointsPerThread (surfels.hpp) is 8M, so below that the reduction runs on one thread: on
+// this project's VM two threads, each with its own table, ran 4–5× slower than one in most runs
+// (1M points: 85–115 ms with both cores busy against 25–33 ms on one; no page faults, no shared
+// counters, cause not found) and saved at most 7 ms when they did not.
 
 int normal_bin(const Vec3& n) {
   const double ax = std::abs(n.x()), ay = std::abs(n.y()), az = std::abs(n.z());
