@@ -70,6 +70,16 @@ void refine(const Ray& ray, const Triangle& tri, RayHit& hit) {
   hit.v = ray.direction.dot(q) * inv;
 }
 
+// Lane k of a 16-ray packet, as to_rtc fills a single ray.
+void set_lane(RTCRayHit16& p, std::size_t k, const Ray& r, float tnear, float tfar) {
+  p.ray.org_x[k] = float(r.origin.x()), p.ray.org_y[k] = float(r.origin.y()), p.ray.org_z[k] = float(r.origin.z());
+  p.ray.dir_x[k] = float(r.direction.x()), p.ray.dir_y[k] = float(r.direction.y()), p.ray.dir_z[k] = float(r.direction.z());
+  p.ray.tnear[k] = tnear, p.ray.tfar[k] = tfar, p.ray.time[k] = 0;
+  p.ray.mask[k] = 0xFFFFFFFFu, p.ray.id[k] = 0, p.ray.flags[k] = 0;  // mask: see to_rtc
+  p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+  p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+}
+
 void prefetch(const Triangle& tri) {
   __builtin_prefetch(&tri);
   __builtin_prefetch(reinterpret_cast<const char*>(&tri) + sizeof(Triangle) - 1);
@@ -100,14 +110,8 @@ struct RayScene::Impl {
     alignas(64) int valid[kBlock];  // Embree requires the mask aligned like the packet
     const float tnear = to_float_t(std::max(t_min, 0.0)), tfar = to_float_t(t_max);
     for (std::size_t k = 0; k < kBlock; ++k) {
-      const Ray& r = rays[k < n ? k : 0];  // idle lanes get a copy of a real ray: no NaNs in flight
       valid[k] = k < n ? -1 : 0;
-      p.ray.org_x[k] = float(r.origin.x()), p.ray.org_y[k] = float(r.origin.y()), p.ray.org_z[k] = float(r.origin.z());
-      p.ray.dir_x[k] = float(r.direction.x()), p.ray.dir_y[k] = float(r.direction.y()), p.ray.dir_z[k] = float(r.direction.z());
-      p.ray.tnear[k] = tnear, p.ray.tfar[k] = tfar, p.ray.time[k] = 0;
-      p.ray.mask[k] = 0xFFFFFFFFu, p.ray.id[k] = 0, p.ray.flags[k] = 0;  // mask: see to_rtc
-      p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-      p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+      set_lane(p, k, rays[k < n ? k : 0], tnear, tfar);  // idle lanes get a copy of a real ray: no NaNs in flight
     }
     rtcIntersect16(valid, scene, &context, &p);
     for (std::size_t i = 0; i < n; ++i) {
@@ -241,18 +245,11 @@ void RayScene::intersect_coherent(std::span<const Ray> rays, float t_max, std::s
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   RTCRayHit16 p;
   alignas(64) int valid[kPacketSize];
+  if (rays.empty()) return;
   for (std::size_t k = 0; k < kPacketSize; ++k) {
     valid[k] = k < rays.size() ? -1 : 0;
-    if (!valid[k]) continue;
-    const Ray& r = rays[k];
-    p.ray.org_x[k] = float(r.origin.x()), p.ray.org_y[k] = float(r.origin.y()), p.ray.org_z[k] = float(r.origin.z());
-    p.ray.dir_x[k] = float(r.direction.x()), p.ray.dir_y[k] = float(r.direction.y()), p.ray.dir_z[k] = float(r.direction.z());
-    p.ray.tnear[k] = 0, p.ray.tfar[k] = t_max, p.ray.time[k] = 0;
-    p.ray.mask[k] = 0xFFFFFFFFu, p.ray.id[k] = 0, p.ray.flags[k] = 0;  // mask: see to_rtc
-    p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-    p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    set_lane(p, k, rays[k < rays.size() ? k : 0], 0, t_max);  // idle lanes: a copy of a real ray
   }
-  if (rays.empty()) return;
   rtcIntersect16(valid, impl_->scene, &context, &p);
   for (std::size_t k = 0; k < rays.size(); ++k)
     out[k] = p.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID ? PacketHit{} : PacketHit{true, p.hit.primID[k], p.ray.tfar[k]};
