@@ -18,6 +18,7 @@
 #include <spdlog/spdlog.h>
 
 #include "beast_convert.hpp"
+#include "bearer_auth.hpp"
 #include "connection.hpp"
 #include "seampath/http/problem.hpp"
 #include "sink_body.hpp"
@@ -45,7 +46,8 @@ struct Server::Impl {
         pool(workers),
         acceptor(ioc),
         signals(ioc, SIGINT, SIGTERM),
-        drain_timer(ioc) {}
+        drain_timer(ioc),
+        auth(config.tokens, config.token_roles) {}
 
   ServerConfig config;
   const Router& router;
@@ -60,6 +62,7 @@ struct Server::Impl {
   std::atomic<std::size_t> pending_jobs{0};
   std::mutex connections_mutex;
   std::set<std::shared_ptr<Connection>> connections;
+  detail::BearerAuth auth;
 
 
   awaitable<void> accept_loop();
@@ -67,7 +70,6 @@ struct Server::Impl {
   awaitable<Response> serve(Connection& conn, beast::flat_buffer& buffer,
                             bhttp::request_parser<bhttp::empty_body>& header, Request& req,
                             bool& close);
-  Response authorize(const Route& route, const Request& req) const;
   void begin_shutdown();
   void poll_drain(std::chrono::steady_clock::time_point deadline);
   void log_access(const Request& req, const Response& res, std::size_t bytes, double seconds);
@@ -103,30 +105,6 @@ awaitable<void> Server::Impl::accept_loop() {
   }
 }
 
-Response Server::Impl::authorize(const Route& route, const Request& req) const {
-  // Decided on the matched pattern, not the raw path: "//v1/x" matches "/v1/x" too.
-  if ((config.tokens.empty() && config.token_roles.empty()) || route.options.open ||
-      !route.pattern.starts_with("/v1/")) {
-    return {};
-  }
-  auto auth = req.headers.get("authorization");
-  if (auth && auth->starts_with("Bearer ")) {
-    std::string_view token = auth->substr(7);
-    for (const auto& t : config.tokens) {
-      if (t == token) return {};
-    }
-    if (auto it = config.token_roles.find(token); it != config.token_roles.end()) {
-      const auto& roles = route.options.roles;
-      if (roles.empty() || std::find(roles.begin(), roles.end(), it->second) != roles.end()) return {};
-      return problem_response(403, fmt::format("The role '{}' may not {} {}.", it->second,
-                                               to_string(req.method), route.pattern));
-    }
-  }
-  Response r = problem_response(401, "A valid bearer token is required for " + req.path + ".");
-  r.headers.set("www-authenticate", "Bearer");
-  return r;
-}
-
 // Reads the body (buffered or streamed) and runs the handler; returns the response to write.
 awaitable<Response> Server::Impl::serve(Connection& conn, beast::flat_buffer& buffer,
                                         bhttp::request_parser<bhttp::empty_body>& header,
@@ -138,9 +116,9 @@ awaitable<Response> Server::Impl::serve(Connection& conn, beast::flat_buffer& bu
     co_return router.handle(req);
   }
   const Route& route = *m.route;
-  if (Response denied = authorize(route, req); denied.status != 200) {
+  if (auto denied = auth.check(route, req)) {
     close = body_expected;
-    co_return denied;
+    co_return std::move(*denied);
   }
   const std::size_t limit = route.options.max_body_bytes ? route.options.max_body_bytes
                                                           : config.max_body_bytes;
