@@ -35,6 +35,23 @@ TEST(Sqlite, OpensInWalModeAndRoundTripsValues) {
   EXPECT_FALSE(*select->step());
 }
 
+TEST(Sqlite, BindsAnEmptyOptionalAsNull) {
+  TempDir dir;
+  auto db = sqlite::Database::open(dir.path() / "t.db");
+  ASSERT_TRUE(db && db->exec("CREATE TABLE o (a TEXT, b TEXT, c INTEGER)"));
+  auto insert = db->prepare("INSERT INTO o VALUES (?, ?, ?)");
+  ASSERT_TRUE(insert);
+  ASSERT_TRUE(insert->bind_all(std::optional<std::string>("key"), std::optional<std::string_view>(),
+                               std::optional<int>(7)));
+  ASSERT_TRUE(insert->run());
+
+  auto select = db->prepare("SELECT a, b, c FROM o");
+  ASSERT_TRUE(select && *select->step());
+  EXPECT_EQ(select->column_text(0), "key");
+  EXPECT_TRUE(select->column_is_null(1));
+  EXPECT_EQ(select->column_int64(2), 7);
+}
+
 TEST(Sqlite, ErrorsAreValues) {
   TempDir dir;
   auto db = sqlite::Database::open(dir.path() / "t.db");

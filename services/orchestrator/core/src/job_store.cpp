@@ -1,5 +1,8 @@
 #include "seampath/orchestrator/job_store.hpp"
 
+#include <type_traits>
+#include <utility>
+
 #include "seampath/orchestrator/sqlite.hpp"
 #include "seampath/orchestrator/timestamp.hpp"
 
@@ -71,15 +74,58 @@ JobRecord read_job(const sqlite::Statement& s) {
   return r;
 }
 
+// Prepares `sql` and binds `args` to ?1..?N (an empty optional as NULL).
+template <class... Args>
+StoreResult<sqlite::Statement> prepare(sqlite::Database& db, std::string_view sql, const Args&... args) {
+  auto st = db.prepare(sql);
+  if (!st) return tl::make_unexpected(err(st.error()));
+  if (auto ok = st->bind_all(args...); !ok) return tl::make_unexpected(err(ok.error()));
+  return std::move(*st);
+}
+
 // Runs `sql` with `args` bound; for statements without rows.
 template <class... Args>
 StoreResult<void> run(sqlite::Database& db, std::string_view sql, const Args&... args) {
-  auto st = db.prepare(sql);
-  if (!st) return tl::make_unexpected(err(st.error()));
-  auto ok = st->bind_all(args...);
-  if (ok) ok = st->run();
-  if (!ok) return tl::make_unexpected(err(ok.error()));
+  auto st = prepare(db, sql, args...);
+  if (!st) return tl::make_unexpected(st.error());
+  if (auto ok = st->run(); !ok) return tl::make_unexpected(err(ok.error()));
   return {};
+}
+
+// Runs the query `sql` with `args` bound; `read` turns the statement at each row into one element.
+template <class Read, class... Args>
+auto query(sqlite::Database& db, std::string_view sql, Read read, const Args&... args)
+    -> StoreResult<std::vector<std::invoke_result_t<Read&, const sqlite::Statement&>>> {
+  std::vector<std::invoke_result_t<Read&, const sqlite::Statement&>> rows;
+  auto st = prepare(db, sql, args...);
+  if (!st) return tl::make_unexpected(st.error());
+  for (;;) {
+    auto row = st->step();
+    if (!row) return tl::make_unexpected(err(row.error()));
+    if (!*row) return rows;
+    rows.push_back(read(*st));
+  }
+}
+
+// A job and its seq, the paging cursor (kJobColumns' last).
+std::pair<JobRecord, std::int64_t> read_job_and_seq(const sqlite::Statement& s) {
+  return {read_job(s), s.column_int64(11)};
+}
+
+StepRecord read_step(const sqlite::Statement& s) {
+  StepRecord r;
+  r.name = s.column_text(0);
+  r.state = step_state_from(s.column_text(1)).value_or(StepState::failed);
+  r.attempt = static_cast<int>(s.column_int64(2));
+  r.started_at = s.column_text(3);
+  r.finished_at = s.column_text(4);
+  r.error = json_column(s, 5);
+  r.output = json_column(s, 6);
+  return r;
+}
+
+JobEvent read_event(const sqlite::Statement& s) {
+  return {s.column_int64(0), s.column_text(1), json_column(s, 2), s.column_text(3)};
 }
 
 StoreResult<void> append_event(sqlite::Database& db, const std::string& id, std::string_view type,
@@ -97,14 +143,13 @@ struct JobStore::Impl {
   std::mutex mutex;
   sqlite::Database db;
 
+  // `where` is a unique column (id, idempotency_key): one row at most.
   StoreResult<std::optional<JobRecord>> get_locked(std::string_view where, std::string_view key) {
-    auto st = db.prepare("SELECT " + std::string(kJobColumns) + " FROM jobs WHERE " + std::string(where) + " = ?1");
-    if (!st) return tl::make_unexpected(err(st.error()));
-    if (auto ok = st->bind(1, key); !ok) return tl::make_unexpected(err(ok.error()));
-    auto row = st->step();
-    if (!row) return tl::make_unexpected(err(row.error()));
-    if (!*row) return std::optional<JobRecord>{};
-    return std::optional<JobRecord>{read_job(*st)};
+    auto jobs = query(db, "SELECT " + std::string(kJobColumns) + " FROM jobs WHERE " + std::string(where) + " = ?1",
+                      read_job, key);
+    if (!jobs) return tl::make_unexpected(jobs.error());
+    if (jobs->empty()) return std::optional<JobRecord>{};
+    return std::optional<JobRecord>{std::move(jobs->front())};
   }
 
   // Wraps a change in a transaction; `body` returns the event to append.
@@ -138,16 +183,14 @@ StoreResult<CreatedJob> JobStore::create(const NewJob& job) {
   }
   const std::string now = utc_now_iso8601();
   auto ok = impl_->change([&]() -> StoreResult<void> {
-    auto st = impl_->db.prepare(
-        "INSERT INTO jobs (id, idempotency_key, state, request, created_at, updated_at) "
-        "VALUES (?1, ?2, 'queued', ?3, ?4, ?4)");
-    if (!st) return tl::make_unexpected(err(st.error()));
-    auto bound = st->bind(1, std::string_view(job.id));
-    if (bound) bound = job.idempotency_key ? st->bind(2, std::string_view(*job.idempotency_key)) : st->bind_null(2);
-    if (bound) bound = st->bind(3, std::string_view(dump(job.request)));
-    if (bound) bound = st->bind(4, std::string_view(now));
-    if (bound) bound = st->run();
-    if (!bound) return tl::make_unexpected(err(bound.error()));
+    if (auto r = run(impl_->db,
+                     "INSERT INTO jobs (id, idempotency_key, state, request, created_at, updated_at) "
+                     "VALUES (?1, ?2, 'queued', ?3, ?4, ?4)",
+                     std::string_view(job.id), job.idempotency_key, std::string_view(dump(job.request)),
+                     std::string_view(now));
+        !r) {
+      return r;
+    }
     for (std::size_t i = 0; i < job.steps.size(); ++i) {
       if (auto r = run(impl_->db, "INSERT INTO job_steps (job_id, position, name, state) VALUES (?1, ?2, ?3, 'pending')",
                        std::string_view(job.id), i, std::string_view(job.steps[i]));
@@ -178,68 +221,35 @@ StoreResult<std::optional<JobRecord>> JobStore::find_by_key(const std::string& k
 
 StoreResult<std::vector<StepRecord>> JobStore::steps(const std::string& id) {
   std::lock_guard lock(impl_->mutex);
-  auto st = impl_->db.prepare(
-      "SELECT name, state, attempt, started_at, finished_at, error, output FROM job_steps "
-      "WHERE job_id = ?1 ORDER BY position");
-  if (!st) return tl::make_unexpected(err(st.error()));
-  if (auto ok = st->bind(1, std::string_view(id)); !ok) return tl::make_unexpected(err(ok.error()));
-  std::vector<StepRecord> out;
-  for (;;) {
-    auto row = st->step();
-    if (!row) return tl::make_unexpected(err(row.error()));
-    if (!*row) break;
-    StepRecord s;
-    s.name = st->column_text(0);
-    s.state = step_state_from(st->column_text(1)).value_or(StepState::failed);
-    s.attempt = static_cast<int>(st->column_int64(2));
-    s.started_at = st->column_text(3);
-    s.finished_at = st->column_text(4);
-    s.error = json_column(*st, 5);
-    s.output = json_column(*st, 6);
-    out.push_back(std::move(s));
-  }
-  return out;
+  return query(impl_->db,
+               "SELECT name, state, attempt, started_at, finished_at, error, output FROM job_steps "
+               "WHERE job_id = ?1 ORDER BY position",
+               read_step, std::string_view(id));
 }
 
 StoreResult<JobPage> JobStore::list(const JobFilter& f) {
   std::lock_guard lock(impl_->mutex);
-  auto st = impl_->db.prepare(
-      "SELECT " + std::string(kJobColumns) + " FROM jobs WHERE (?1 IS NULL OR state = ?1) AND created_at >= ?2 "
-      "AND (?3 = 0 OR seq < ?3) ORDER BY seq DESC LIMIT ?4");
-  if (!st) return tl::make_unexpected(err(st.error()));
-  auto ok = f.state ? st->bind(1, to_string(*f.state)) : st->bind_null(1);
-  if (ok) ok = st->bind(2, std::string_view(f.since));
-  if (ok) ok = st->bind(3, f.before);
-  if (ok) ok = st->bind(4, f.limit + 1);  // one more tells whether another page follows
-  if (!ok) return tl::make_unexpected(err(ok.error()));
+  const std::optional<std::string_view> state = f.state ? std::optional(to_string(*f.state)) : std::nullopt;
+  // One more than the limit tells whether another page follows.
+  auto rows = query(impl_->db,
+                    "SELECT " + std::string(kJobColumns) +
+                        " FROM jobs WHERE (?1 IS NULL OR state = ?1) AND created_at >= ?2 "
+                        "AND (?3 = 0 OR seq < ?3) ORDER BY seq DESC LIMIT ?4",
+                    read_job_and_seq, state, std::string_view(f.since), f.before, f.limit + 1);
+  if (!rows) return tl::make_unexpected(rows.error());
   JobPage page;
-  std::vector<std::int64_t> seqs;
-  for (;;) {
-    auto row = st->step();
-    if (!row) return tl::make_unexpected(err(row.error()));
-    if (!*row) break;
-    page.jobs.push_back(read_job(*st));
-    seqs.push_back(st->column_int64(11));
-  }
+  for (auto& [job, seq] : *rows) page.jobs.push_back(std::move(job));
   if (static_cast<int>(page.jobs.size()) > f.limit) {
     page.jobs.pop_back();
-    page.next_cursor = seqs[static_cast<std::size_t>(f.limit) - 1];
+    page.next_cursor = (*rows)[static_cast<std::size_t>(f.limit) - 1].second;
   }
   return page;
 }
 
 StoreResult<std::vector<std::string>> JobStore::unfinished() {
   std::lock_guard lock(impl_->mutex);
-  auto st = impl_->db.prepare("SELECT id FROM jobs WHERE state IN ('queued', 'running') ORDER BY seq");
-  if (!st) return tl::make_unexpected(err(st.error()));
-  std::vector<std::string> out;
-  for (;;) {
-    auto row = st->step();
-    if (!row) return tl::make_unexpected(err(row.error()));
-    if (!*row) break;
-    out.push_back(st->column_text(0));
-  }
-  return out;
+  return query(impl_->db, "SELECT id FROM jobs WHERE state IN ('queued', 'running') ORDER BY seq",
+               [](const sqlite::Statement& s) { return s.column_text(0); });
 }
 
 StoreResult<void> JobStore::set_state(const std::string& id, JobState state, const nlohmann::json& result,
@@ -316,18 +326,8 @@ StoreResult<std::optional<JobState>> JobStore::request_cancel(const std::string&
 
 StoreResult<std::vector<JobEvent>> JobStore::events_after(const std::string& id, std::int64_t seq) {
   std::lock_guard lock(impl_->mutex);
-  auto st = impl_->db.prepare("SELECT seq, type, data, at FROM job_events WHERE job_id = ?1 AND seq > ?2 ORDER BY seq");
-  if (!st) return tl::make_unexpected(err(st.error()));
-  auto ok = st->bind_all(std::string_view(id), seq);
-  if (!ok) return tl::make_unexpected(err(ok.error()));
-  std::vector<JobEvent> out;
-  for (;;) {
-    auto row = st->step();
-    if (!row) return tl::make_unexpected(err(row.error()));
-    if (!*row) break;
-    out.push_back({st->column_int64(0), st->column_text(1), json_column(*st, 2), st->column_text(3)});
-  }
-  return out;
+  return query(impl_->db, "SELECT seq, type, data, at FROM job_events WHERE job_id = ?1 AND seq > ?2 ORDER BY seq",
+               read_event, std::string_view(id), seq);
 }
 
 std::uint64_t JobStore::version() const {

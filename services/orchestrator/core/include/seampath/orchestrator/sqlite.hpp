@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -51,6 +52,11 @@ class Statement {
   template <std::integral T>
   Result<void> bind(int index, T value) {
     return bind(index, static_cast<std::int64_t>(value));
+  }
+  // An empty optional as NULL.
+  template <class T>
+  Result<void> bind(int index, const std::optional<T>& value) {
+    return value ? bind(index, *value) : bind_null(index);
   }
 
   // Binds parameters 1..N in order.
