@@ -1,6 +1,8 @@
 #pragma once
-// Private: the pieces of one ICP iteration, shared by icp.cpp, icp_correspond.cpp,
-// icp_solvers.cpp and conditioning.cpp.
+// Private: the pieces of register_icp (inputs, iterations) and of one ICP iteration, shared by
+// icp.cpp, icp_inputs.cpp, icp_iterate.cpp, icp_correspond.cpp, icp_solvers.cpp and conditioning.cpp.
+#include <array>
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -10,6 +12,11 @@
 #include "seampath/registration/icp.hpp"
 
 namespace seampath::registration::detail {
+
+using Clock = std::chrono::steady_clock;
+inline double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
 
 // Index-aligned with the (spatially sorted) sample; entries with valid == 0 are not pairs.
 struct Correspondences {
@@ -46,5 +53,36 @@ Conditioning conditioning_of(const Correspondences& c, double weak_ratio);
 // The step without its components along cond's weak directions (twist about cond.centre, the
 // rotation scaled by cond.length_scale_mm as in the conditioning matrix).
 Eigen::Isometry3d without_weak_directions(const Eigen::Isometry3d& step, const Conditioning& cond, double weak_ratio);
+
+// register_icp's checks of its inputs: options, points, normals, T_init, units.
+tl::expected<void, Error> validate_icp_inputs(const geom::PointCloud& cad_sample, const ScanSurface& scan,
+                                              const Eigen::Isometry3d& T_init, const IcpOptions& options);
+
+// The points ICP iterates on: the sample in Morton order, every k-th where it holds more than
+// sample_points (0: all), a spatially uniform subsample; normals (where the sample has them) unit.
+struct IcpSample {
+  std::vector<geom::Vec3> points;
+  std::vector<geom::Vec3> normals;  // empty, or one per point
+};
+IcpSample subsample_for_icp(const geom::PointCloud& cad_sample, std::size_t sample_points);
+
+struct IcpCycle {
+  std::size_t length = 0;          // > 0: stopped in a cycle of this many poses …
+  std::array<double, 2> spread{};  // … at most this far (°, mm) from their mean
+};
+
+// What the iterations end with: the pose (the cycle's mean where the pose cycled; not yet
+// re-orthonormalised), the updates applied and why they stopped.
+struct IcpIterations {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  int iterations = 0;
+  StopReason stop = StopReason::max_iterations;
+  IcpCycle cycle;
+};
+
+// Iterates from T_init until a StopReason; adds the time spent to timing.correspondences_ms and
+// timing.solve_ms. `c` holds the correspondences of the last pass.
+IcpIterations iterate_icp(const IcpSample& sample, const ScanSurface& scan, const Eigen::Isometry3d& T_init,
+                          const IcpOptions& options, Correspondences& c, IcpTiming& timing);
 
 }  // namespace seampath::registration::detail
