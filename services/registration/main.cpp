@@ -8,24 +8,19 @@
 namespace po = boost::program_options;
 
 int main(int argc, char** argv) {
-  seampath::service::ComputeOptions extra = [](po::options_description& desc) {
+  seampath::registration_api::RegistrationLimits limits;  // the flags below fill it in
+  seampath::service::ComputeOptions extra = [&limits](po::options_description& desc) {
     const seampath::registration_api::RegistrationLimits d;
     desc.add_options()
-      ("surface-cache", po::value<std::size_t>()->default_value(d.surface_cache), "scan surfaces (k-d tree, local planes) kept by scan artifact id; 0 = none")
-      ("max-points", po::value<std::size_t>()->default_value(d.max_points), "most points in one cloud (CAD sample, scan) or vertices in a scanned mesh")
-      ("max-control-points", po::value<std::size_t>()->default_value(d.max_control_points), "most control points in one verify request")
-      ("surfel-min-points", po::value<std::size_t>()->default_value(d.surfel_min_points), "scan clouds with normals of at least this many points are measured through surfels (voxel means, noise averaged); 0 = never")
-      ("surfel-points", po::value<double>()->default_value(d.surfel_points), "scan points per surfel (sets the voxel)");
+      ("surface-cache", po::value<std::size_t>(&limits.surface_cache)->default_value(d.surface_cache), "scan surfaces (k-d tree, local planes) kept by scan artifact id; 0 = none")
+      ("max-points", po::value<std::size_t>(&limits.max_points)->default_value(d.max_points), "most points in one cloud (CAD sample, scan) or vertices in a scanned mesh")
+      ("max-control-points", po::value<std::size_t>(&limits.max_control_points)->default_value(d.max_control_points), "most control points in one verify request")
+      ("surfel-min-points", po::value<std::size_t>(&limits.surfel_min_points)->default_value(d.surfel_min_points), "scan clouds with normals of at least this many points are measured through surfels (voxel means, noise averaged); 0 = never")
+      ("surfel-points", po::value<double>(&limits.surfel_points)->default_value(d.surfel_points), "scan points per surfel (sets the voxel)");
   };
   return seampath::service::run_compute_service(
       argc, argv, "registration", 8083, extra,
-      [](seampath::service::ServiceContext& ctx, seampath::artifacts::ArtifactClient& artifacts) {
-        seampath::registration_api::RegistrationLimits limits;
-        limits.surface_cache = ctx.options["surface-cache"].as<std::size_t>();
-        limits.max_points = ctx.options["max-points"].as<std::size_t>();
-        limits.max_control_points = ctx.options["max-control-points"].as<std::size_t>();
-        limits.surfel_min_points = ctx.options["surfel-min-points"].as<std::size_t>();
-        limits.surfel_points = ctx.options["surfel-points"].as<double>();
+      [&limits](seampath::service::ServiceContext& ctx, seampath::artifacts::ArtifactClient& artifacts) {
         if (!(limits.surfel_points >= 1)) throw std::invalid_argument("--surfel-points must be >= 1");
         // The router's handlers keep the service state alive.
         seampath::registration_api::add_registration_routes(ctx.router, artifacts, limits);

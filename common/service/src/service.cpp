@@ -50,6 +50,19 @@ std::vector<std::string> split_tokens(const std::string& list) {
   return out;
 }
 
+// The shared flags, each bound to what it sets (po::notify fills them in); the durations and
+// the token list are converted once parsed.
+struct SharedFlags {
+  http::ServerConfig server;  // bind, port, threads, queue, limits, access log
+  unsigned read_timeout_ms = 0;
+  unsigned idle_timeout_ms = 0;
+  unsigned drain_timeout_ms = 0;
+  std::string log_level;
+  std::size_t keep_freed_mib = 0;
+  std::string tokens;
+  std::string tokens_file;
+};
+
 void add_shared_routes(http::Router& router, const std::string& name, http::Metrics& metrics) {
   http::RouteOptions cheap;
   cheap.offload = false;
@@ -78,24 +91,26 @@ std::string_view version() { return SEAMPATH_VERSION; }
 int run_service(int argc, char** argv, const ServiceSpec& spec) {
   po::options_description desc("seampath-" + spec.name + " options (each also as SEAMPATH_<FLAG>)");
   http::ServerConfig defaults;
+  SharedFlags flags;
+  http::ServerConfig& server = flags.server;
   // clang-format off
   desc.add_options()
     ("help", "print the options and exit")
-    ("bind", po::value<std::string>()->default_value(defaults.bind), "address to listen on")
-    ("port", po::value<std::uint16_t>()->default_value(spec.default_port), "port; 0 = ephemeral")
-    ("io-threads", po::value<unsigned>()->default_value(1), "I/O threads; 0 = one per core")
-    ("workers", po::value<unsigned>()->default_value(spec.default_workers), "handler worker threads; 0 = one per core")
-    ("max-queue", po::value<std::size_t>()->default_value(defaults.max_queue), "handlers waiting beyond the workers before 503")
-    ("max-body-bytes", po::value<std::size_t>()->default_value(defaults.max_body_bytes), "default request body limit")
-    ("max-header-bytes", po::value<std::size_t>()->default_value(defaults.max_header_bytes), "request header limit")
-    ("read-timeout-ms", po::value<unsigned>()->default_value(30'000), "time to receive a whole request")
-    ("idle-timeout-ms", po::value<unsigned>()->default_value(60'000), "keep-alive idle time")
-    ("drain-timeout-ms", po::value<unsigned>()->default_value(30'000), "time for in-flight requests at shutdown")
-    ("access-log", po::value<bool>()->default_value(true), "one JSON line per request on stderr")
-    ("log-level", po::value<std::string>()->default_value("info"), "trace, debug, info, warn, error")
-    ("keep-freed-mib", po::value<std::size_t>()->default_value(1024), "freed heap memory kept for the next request instead of returned to the kernel (page faults are dear); 0 = the C library's default")
-    ("tokens", po::value<std::string>()->default_value(""), "comma-separated bearer tokens; empty = open API")
-    ("tokens-file", po::value<std::string>()->default_value(""), "bearer tokens with roles (operator, viewer): JSON {token: role} or lines 'token role'");
+    ("bind", po::value<std::string>(&server.bind)->default_value(defaults.bind), "address to listen on")
+    ("port", po::value<std::uint16_t>(&server.port)->default_value(spec.default_port), "port; 0 = ephemeral")
+    ("io-threads", po::value<unsigned>(&server.io_threads)->default_value(1), "I/O threads; 0 = one per core")
+    ("workers", po::value<unsigned>(&server.workers)->default_value(spec.default_workers), "handler worker threads; 0 = one per core")
+    ("max-queue", po::value<std::size_t>(&server.max_queue)->default_value(defaults.max_queue), "handlers waiting beyond the workers before 503")
+    ("max-body-bytes", po::value<std::size_t>(&server.max_body_bytes)->default_value(defaults.max_body_bytes), "default request body limit")
+    ("max-header-bytes", po::value<std::size_t>(&server.max_header_bytes)->default_value(defaults.max_header_bytes), "request header limit")
+    ("read-timeout-ms", po::value<unsigned>(&flags.read_timeout_ms)->default_value(30'000), "time to receive a whole request")
+    ("idle-timeout-ms", po::value<unsigned>(&flags.idle_timeout_ms)->default_value(60'000), "keep-alive idle time")
+    ("drain-timeout-ms", po::value<unsigned>(&flags.drain_timeout_ms)->default_value(30'000), "time for in-flight requests at shutdown")
+    ("access-log", po::value<bool>(&server.access_log)->default_value(true), "one JSON line per request on stderr")
+    ("log-level", po::value<std::string>(&flags.log_level)->default_value("info"), "trace, debug, info, warn, error")
+    ("keep-freed-mib", po::value<std::size_t>(&flags.keep_freed_mib)->default_value(1024), "freed heap memory kept for the next request instead of returned to the kernel (page faults are dear); 0 = the C library's default")
+    ("tokens", po::value<std::string>(&flags.tokens)->default_value(""), "comma-separated bearer tokens; empty = open API")
+    ("tokens-file", po::value<std::string>(&flags.tokens_file)->default_value(""), "bearer tokens with roles (operator, viewer): JSON {token: role} or lines 'token role'");
   // clang-format on
   if (spec.add_options) spec.add_options(desc);
 
@@ -120,23 +135,15 @@ int run_service(int argc, char** argv, const ServiceSpec& spec) {
     return 0;
   }
 
-  setup_logging(spec.name, vm["log-level"].as<std::string>());
-  if (!memory::keep_freed_memory(vm["keep-freed-mib"].as<std::size_t>() << 20))
+  setup_logging(spec.name, flags.log_level);
+  if (!memory::keep_freed_memory(flags.keep_freed_mib << 20))
     spdlog::warn("the C library refused the allocator policy (--keep-freed-mib); freed memory goes back to the kernel");
-  http::ServerConfig config;
-  config.bind = vm["bind"].as<std::string>();
-  config.port = vm["port"].as<std::uint16_t>();
-  config.io_threads = vm["io-threads"].as<unsigned>();
-  config.workers = vm["workers"].as<unsigned>();
-  config.max_queue = vm["max-queue"].as<std::size_t>();
-  config.max_body_bytes = vm["max-body-bytes"].as<std::size_t>();
-  config.max_header_bytes = vm["max-header-bytes"].as<std::size_t>();
-  config.read_timeout = std::chrono::milliseconds(vm["read-timeout-ms"].as<unsigned>());
-  config.idle_timeout = std::chrono::milliseconds(vm["idle-timeout-ms"].as<unsigned>());
-  config.drain_timeout = std::chrono::milliseconds(vm["drain-timeout-ms"].as<unsigned>());
-  config.access_log = vm["access-log"].as<bool>();
-  config.tokens = split_tokens(vm["tokens"].as<std::string>());
-  if (const auto& file = vm["tokens-file"].as<std::string>(); !file.empty()) {
+  http::ServerConfig config = std::move(flags.server);
+  config.read_timeout = std::chrono::milliseconds(flags.read_timeout_ms);
+  config.idle_timeout = std::chrono::milliseconds(flags.idle_timeout_ms);
+  config.drain_timeout = std::chrono::milliseconds(flags.drain_timeout_ms);
+  config.tokens = split_tokens(flags.tokens);
+  if (const auto& file = flags.tokens_file; !file.empty()) {
     auto roles = load_token_roles(file);
     if (!roles) {
       spdlog::critical("--tokens-file: {}", roles.error());
