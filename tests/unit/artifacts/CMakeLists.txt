@@ -1,7 +1,7 @@
 seampath_test(test_artifacts LABEL unit
   SOURCES
-    test_artifact_id.cpp
-    test_blob_store.cpp
-    test_lru_cache.cpp
-    test_sha256.cpp
+    artifact_id_test.cpp
+    blob_store_test.cpp
+    lru_cache_test.cpp
+    sha256_test.cpp
   DEPS seampath_artifacts Threads::Threads)

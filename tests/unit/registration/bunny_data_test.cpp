@@ -13,7 +13,7 @@
 #include "seampath/registration/residuals.hpp"
 #include "seampath/cloud/cloud_io.hpp"
 #include "seampath/cloud/normals.hpp"
-#include "test_parts.hpp"
+#include "synthetic_parts.hpp"
 
 namespace seampath::registration {
 namespace {

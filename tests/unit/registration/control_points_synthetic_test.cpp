@@ -12,7 +12,7 @@
 #include "seampath/registration/residuals.hpp"
 #include "seampath/registration/verdict.hpp"
 #include "seampath/registration/verify.hpp"
-#include "test_parts.hpp"
+#include "synthetic_parts.hpp"
 
 namespace seampath::registration {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "seampath/registration/icp.hpp"
 #include "seampath/registration/residuals.hpp"
-#include "test_parts.hpp"
+#include "synthetic_parts.hpp"
 
 namespace seampath::registration {
 namespace {

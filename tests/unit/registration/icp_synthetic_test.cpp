@@ -8,7 +8,7 @@
 #include "seampath/registration/coarse.hpp"
 #include "seampath/registration/icp.hpp"
 #include "seampath/registration/residuals.hpp"
-#include "test_parts.hpp"
+#include "synthetic_parts.hpp"
 
 namespace seampath::registration {
 namespace {

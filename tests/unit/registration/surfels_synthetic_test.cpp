@@ -24,7 +24,7 @@
 #include "seampath/registration/residuals.hpp"
 #include "seampath/registration/scan_surface.hpp"
 #include "surfels.hpp"
-#include "test_parts.hpp"
+#include "synthetic_parts.hpp"
 
 namespace seampath::registration {
 namespace {

@@ -10,7 +10,7 @@
 #include "seampath/registration/icp.hpp"
 #include "seampath/registration/residuals.hpp"
 #include "seampath/cloud/cloud_io.hpp"
-#include "test_parts.hpp"
+#include "synthetic_parts.hpp"
 
 namespace seampath::registration {
 namespace {

@@ -1,5 +1,5 @@
 #pragma once
-// Test support: plate parts as meshes, CAD samples (visible from a direction, or the whole
+// Test support (not a test): plate parts as meshes, CAD samples (visible from a direction, or the whole
 // surface), simulated scans (visible part, known transform, Gaussian noise), file reading.
 #include <cstdint>
 #include <functional>

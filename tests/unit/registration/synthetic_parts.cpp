@@ -1,4 +1,4 @@
-#include "test_parts.hpp"
+#include "synthetic_parts.hpp"
 
 #include <fstream>
 #include <numbers>
