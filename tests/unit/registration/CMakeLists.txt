@@ -7,5 +7,5 @@ seampath_test(registration_core_test LABEL unit
 seampath_test(registration_data_test LABEL unit TIMEOUT 300
   SOURCES ${SEAMPATH_REG_DATA_TESTS} synthetic_parts.cpp
   DEPS seampath_registration_core seampath_cad_core seampath_mesh seampath_cloud)
-# surfels_synthetic_test.cpp tests the private surfel reduction (src/surfels.hpp) directly.
+# The surfel tests (surfel_*_synthetic_test.cpp) test the private surfel reduction (src/surfels.hpp) directly.
 target_include_directories(registration_core_test PRIVATE ${PROJECT_SOURCE_DIR}/services/registration/core/src)
