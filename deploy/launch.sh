@@ -62,6 +62,8 @@ export GLIBC_TUNABLES="${GLIBC_TUNABLES:-glibc.malloc.hugetlb=1}"
 readonly HOST=127.0.0.1
 
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# shellcheck source=deploy/lib/common.sh
+. "$repo_root/deploy/lib/common.sh"  # url_key, listening_port, is_service_process
 
 log() { echo "launch.sh: $*" >&2; }
 die() { echo "launch.sh: error: $*" >&2; exit 1; }
@@ -90,17 +92,14 @@ port_offset() {
 
 binary_of() { echo "$build_dir/services/$1/seampath-$1"; }
 
-env_key() { echo "SEAMPATH_$(echo "$1" | tr '[:lower:]' '[:upper:]')_URL"; }
-
 # The pid recorded for a service, if that process is still alive and is that service.
 live_pid() {
   local name=$1 pid
   [[ -f $run_dir/$name.pid ]] || return 1
   pid="$(cat "$run_dir/$name.pid")"
   is_uint "$pid" || return 1
-  kill -0 "$pid" 2>/dev/null || return 1
   # Guard against a recycled pid: the process must still be our binary.
-  tr '\0' ' ' 2>/dev/null <"/proc/$pid/cmdline" | grep -q "seampath-$name" || return 1
+  is_service_process "$pid" "$name" || return 1
   echo "$pid"
 }
 
@@ -141,11 +140,9 @@ start_service() {
 
 # wait_listening NAME: waits for the "listening on HOST:PORT" line; sets listened_port.
 wait_listening() {
-  local name=$1 line
+  local name=$1
   while :; do
-    line="$(grep -m1 -E '^listening on [^ ]+:[0-9]+$' "$run_dir/$name.out" 2>/dev/null || true)"
-    if [[ -n $line ]]; then
-      listened_port="${line##*:}"
+    if listened_port="$(listening_port "$run_dir/$name.out")"; then
       echo "$listened_port" >"$run_dir/$name.port"
       return 0
     fi
@@ -188,14 +185,13 @@ wait_healthy() {
 
 # reserve_port: a port the kernel handed out for port 0, released again (see the header).
 reserve_port() {
-  local probe="$run_dir/port-probe" pid line i
+  local probe="$run_dir/port-probe" pid port="" i
   rm -rf "$probe" && mkdir -p "$probe"
   "$(binary_of export)" --bind "$HOST" --port 0 --artifacts-dir "$probe" --access-log false \
     --log-level error </dev/null >"$probe/out" 2>"$probe/log" &
   pid=$!
   for ((i = 0; i < 200; i++)); do
-    line="$(grep -m1 -E '^listening on [^ ]+:[0-9]+$' "$probe/out" 2>/dev/null || true)"
-    [[ -n $line ]] && break
+    port="$(listening_port "$probe/out")" && break
     kill -0 "$pid" 2>/dev/null || break
     sleep 0.05
   done
@@ -203,8 +199,8 @@ reserve_port() {
   kill -KILL "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
   rm -rf "$probe"
-  [[ -n $line ]] || { fail_msg="could not reserve an ephemeral port (probe with seampath-export failed)"; return 1; }
-  reserved_port="${line##*:}"
+  [[ -n $port ]] || { fail_msg="could not reserve an ephemeral port (probe with seampath-export failed)"; return 1; }
+  reserved_port=$port
 }
 
 # One attempt at starting all five; on failure sets fail_msg/fail_service and returns 1.
@@ -259,7 +255,7 @@ write_env_file() {
     echo "# seampath services started by deploy/launch.sh; stop: deploy/launch.sh stop --run-dir $run_dir"
     printf '%s=%q\n' SEAMPATH_RUN_DIR "$run_dir"
     for name in "${SERVICES[@]}"; do
-      printf '%s=%q\n' "$(env_key "$name")" "http://$HOST:${ports[$name]}"
+      printf '%s=%q\n' "$(url_key "$name")" "http://$HOST:${ports[$name]}"
     done
     if ((auth)); then
       printf '%s=%q\n' SEAMPATH_TOKEN "$operator_token" SEAMPATH_VIEWER_TOKEN "$viewer_token"

@@ -23,6 +23,8 @@ set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$repo"
+# shellcheck source=deploy/lib/common.sh
+. "$repo/deploy/lib/common.sh"  # call, upload, wait_job, json_field, url_key, ...
 
 base_port=8080
 build_dir_arg=""
@@ -44,6 +46,7 @@ sample_type="application/x-ply"  # PLY has no registered media type; the store k
 
 step() { printf '\n==> %s\n' "$*"; }
 fail() { echo "run-sample-job.sh: FAILED: $*" >&2; exit 1; }
+fatal() { fail "$@"; }  # how the helpers of common.sh (call, upload, wait_job) give up
 
 run_dir=""
 started=0
@@ -68,9 +71,7 @@ cleanup() {
   if ((rc == 0)); then echo "run-sample-job.sh: OK"; else echo "run-sample-job.sh: FAILED (exit $rc)" >&2; fi
   exit "$rc"
 }
-trap 'cleanup $?' EXIT
-trap 'exit 130' INT
-trap 'exit 143' TERM
+trap_cleanup
 
 if ((!no_build)); then
   step "installing dependencies (deploy/install-deps.sh)"
@@ -95,15 +96,12 @@ if ! env_file="$(deploy/launch.sh start --build-dir "$build_dir" --run-dir "$run
   started=0  # launch.sh has already stopped the services it started
   fail "the services did not start (error above)"
 fi
-set -a
-# shellcheck source=/dev/null
-. "$env_file"
-set +a
+load_env_file "$env_file"
 
 step "health"
 declare -A health=()
 for name in orchestrator cad scan registration export; do
-  key="SEAMPATH_$(echo "$name" | tr '[:lower:]' '[:upper:]')_URL"
+  key="$(url_key "$name")"
   url="${!key}"
   body="$(curl -fsS -m 5 "$url/healthz")" || fail "GET $url/healthz failed"
   [[ $body == *'"status":"ok"'* && $body == *"\"service\":\"$name\""* ]] ||
@@ -111,11 +109,6 @@ for name in orchestrator cad scan registration export; do
   health[$name]="$(printf '%-13s %-24s %s' "$name" "$url" "$body")"
 done
 echo "all ${#health[@]} services answer GET /healthz with status ok"
-
-# json_field NAME JSON: the value of a top-level string or number field of a flat JSON object.
-json_field() {
-  sed -n -E "s/.*\"$1\"[[:space:]]*:[[:space:]]*(\"([^\"]*)\"|([0-9]+)).*/\2\3/p" <<<"$2"
-}
 
 step "sample job: artifact round trip of $(basename "$sample")"
 orch="$SEAMPATH_ORCHESTRATOR_URL"
@@ -148,21 +141,6 @@ cmp -s "$sample" "$fetched" || fail "fetched bytes differ from $sample"
 content_type="$(sed -n -E 's/^[Cc]ontent-[Tt]ype:[[:space:]]*([^[:space:]]+).*/\1/p' "$run_dir/fetched.headers" | tail -n1)"
 [[ $content_type == "$sample_type" ]] || fail "GET answered Content-Type '$content_type', expected $sample_type"
 
-call() {  # call METHOD URL [JSON]: prints the body; fails unless 2xx
-  local out code
-  out="$(curl -sS -m 60 "${auth[@]}" -X "$1" -H 'Content-Type: application/json' ${3:+--data-binary "$3"} \
-    -w '\n%{http_code}' "$2")" || fail "$1 $2: curl failed"
-  code="${out##*$'\n'}"
-  [[ $code == 2* ]] || fail "$1 $2 answered $code: ${out%$'\n'*}"
-  printf '%s' "${out%$'\n'*}"
-}
-upload() {  # upload FILE MEDIA_TYPE: prints the artifact id
-  local body
-  body="$(curl -fsS -m 60 "${auth[@]}" -X POST -H "Content-Type: $2" --data-binary "@$1" "$orch/v1/artifacts")" ||
-    fail "upload of $1 failed"
-  jq -r .id <<<"$body"
-}
-
 out_dir="${SEAMPATH_SAMPLE_OUT:-$repo/sample-job-output}"
 lib="$repo/deploy/lib"  # the sample job's request builders, shared with the jobs e2e test and benchmark
 mkdir -p "$out_dir"
@@ -189,12 +167,8 @@ welding_job() {
   accepted="$(call POST "$orch/v1/jobs" "$request")"
   job_id="$(jq -r .id <<<"$accepted")"
   echo "job $job_id submitted ($name)"
-  for _ in $(seq 1 600); do
-    job="$(call GET "$orch/v1/jobs/$job_id")"
-    state="$(jq -r .state <<<"$job")"
-    [[ $state == succeeded || $state == flagged || $state == failed || $state == cancelled ]] && break
-    sleep 0.2
-  done
+  job="$(wait_job "$job_id" 120 0.2)"
+  state="$(jq -r .state <<<"$job")"
   echo "state:     $state after $((SECONDS - t0)) s"
   echo "steps:     $(jq -r -f "$lib/step-times.jq" <<<"$job")"
   [[ $state == succeeded || $state == flagged ]] || fail "job $job_id ended $state: $(jq -c .error <<<"$job")"

@@ -4,6 +4,8 @@
 # orchestrator's store: id check, SQLite lookup, file read). Prints requests/s and p99 latency.
 #   tests/bench/http_wrk.sh [BUILD_DIR] [DURATION_S]
 set -euo pipefail
+# shellcheck source=deploy/lib/common.sh
+. "$(dirname "${BASH_SOURCE[0]}")/../../deploy/lib/common.sh"  # listening_port, machine_summary
 build=${1:-build}
 duration=${2:-10}
 command -v wrk >/dev/null || { echo "wrk missing: run deploy/install-deps.sh" >&2; exit 1; }
@@ -18,8 +20,8 @@ trap cleanup EXIT
 start() {  # start <access-log true|false>
   "$bin" --port 0 --data-dir "$run_dir/data" --access-log "$1" >"$run_dir/out" 2>"$run_dir/err" &
   pid=$!
-  for _ in $(seq 100); do grep -q "listening on" "$run_dir/out" && break; sleep 0.05; done
-  port=$(sed -n 's/^listening on .*:\([0-9]*\)$/\1/p' "$run_dir/out")
+  port=
+  for _ in $(seq 100); do port=$(listening_port "$run_dir/out") && break; sleep 0.05; done
   [ -n "$port" ] || { cat "$run_dir/err" >&2; exit 1; }
 }
 stop() { kill -TERM "$pid"; wait "$pid" || true; pid=; }
@@ -32,7 +34,7 @@ measure() {  # measure <label> <url>
   printf '%-44s %12s %10s\n' "$1" "$rps" "$p99"
 }
 
-echo "machine: $(nproc) cores, $(awk '/model name/ {$1=$2=$3=""; print; exit}' /proc/cpuinfo | sed 's/^ *//')"
+echo "machine: $(machine_summary)"
 printf '%-44s %12s %10s\n' "route (wrk -t2 -c50 -d${duration}s)" "requests/s" "p99"
 for log in false true; do
   start "$log"

@@ -7,6 +7,8 @@
 #   tests/bench/jobs_wall.sh [BUILD_DIR] [N] [K]
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+# shellcheck source=deploy/lib/common.sh
+. "$repo/deploy/lib/common.sh"  # call, upload, wait_job, load_env_file, machine_summary
 build="$(cd "${1:-$repo/build}" && pwd)"
 n=${2:-7}
 k=${3:-8}
@@ -15,43 +17,31 @@ run_dir="$(mktemp -d)"
 cleanup() { "$repo/deploy/launch.sh" stop --run-dir "$run_dir" >/dev/null 2>&1 || true; rm -rf "$run_dir"; }
 trap cleanup EXIT
 env_file="$("$repo/deploy/launch.sh" start --build-dir "$build" --run-dir "$run_dir" --base-port 0 2>/dev/null)"
-set -a
-# shellcheck source=/dev/null
-. "$env_file"
-set +a
+load_env_file "$env_file"
 orch="$SEAMPATH_ORCHESTRATOR_URL"
 lib="$repo/deploy/lib"  # the sample job's request builders
-post() { curl -fsS -m 60 -X POST -H 'Content-Type: application/json' --data-binary "$2" "$1"; }
 now_ms() { date +%s%3N; }
 
 "$build/tools/workpiece/seampath-workpiece" tjoint "$run_dir/tjoint.ply"
 "$build/tools/workpiece/seampath-workpiece" cell "$run_dir/cell.json"
 cell="$(cat "$run_dir/cell.json")"
-cad="$(curl -fsS -X POST -H 'Content-Type: application/x-ply' --data-binary "@$run_dir/tjoint.ply" "$orch/v1/artifacts" | jq -r .id)"
+cad="$(upload "$run_dir/tjoint.ply" application/x-ply)"
 request_for() {  # request_for SEED: a job request on a new simulated scan
   local image
-  image="$(post "$SEAMPATH_SCAN_URL/v1/scans/simulate" \
+  image="$(call POST "$SEAMPATH_SCAN_URL/v1/scans/simulate" \
     "$(jq -c --arg mesh "$cad" --argjson seed "$1" -f "$lib/tjoint-simulate.jq" <<<"$cell")" | jq -r .image)"
   jq -c --arg cad "$cad" --arg image "$image" --arg mode cad -f "$lib/tjoint-job.jq" <<<"$cell"
 }
-wait_done() {  # wait_done ID: polls every 10 ms until a terminal state; prints the job
-  local job state
-  while :; do
-    job="$(curl -fsS -m 10 "$orch/v1/jobs/$1")"
-    state="$(jq -r .state <<<"$job")"
-    case $state in succeeded | flagged | failed | cancelled) printf '%s' "$job"; return ;; esac
-    sleep 0.01
-  done
-}
+wait_done() { wait_job "$1" 600 0.01; }  # polls every 10 ms until a terminal state; prints the job
 steps_of() { jq -r -f "$lib/step-times.jq"; }
 
-echo "machine: $(nproc) cores, $(awk '/model name/ {$1=$2=$3=""; print; exit}' /proc/cpuinfo | sed 's/^ *//'), load $(cut -d' ' -f1 /proc/loadavg)"
+echo "machine: $(machine_summary), load $(cut -d' ' -f1 /proc/loadavg)"
 # The first job loads the CAD mesh into the cad service's cache; it is reported apart.
 declare -a walls=() splits=()
 for i in $(seq 0 "$n"); do
   request="$(request_for $((100 + i)))"
   t0=$(now_ms)
-  id="$(post "$orch/v1/jobs" "$request" | jq -r .id)"
+  id="$(call POST "$orch/v1/jobs" "$request" | jq -r .id)"
   job="$(wait_done "$id")"
   wall=$(($(now_ms) - t0))
   [[ "$(jq -r .result.verdict <<<"$job")" == proceed ]] || { echo "job $id: $(jq -c '{state, error}' <<<"$job")" >&2; exit 1; }
@@ -69,7 +59,7 @@ echo "  steps of the median job: ${splits[$median_index]}"
 declare -a requests=() ids=()
 for i in $(seq 1 "$k"); do requests+=("$(request_for $((1000 + i)))"); done
 t0=$(now_ms)
-for r in "${requests[@]}"; do ids+=("$(post "$orch/v1/jobs" "$r" | jq -r .id)"); done
+for r in "${requests[@]}"; do ids+=("$(call POST "$orch/v1/jobs" "$r" | jq -r .id)"); done
 for id in "${ids[@]}"; do wait_done "$id" >/dev/null; done
 total=$(($(now_ms) - t0))
 echo "$k jobs submitted at once: all done in $total ms: $(awk -v k="$k" -v t="$total" 'BEGIN {printf "%.0f", k * 60000 / t}') jobs/minute"

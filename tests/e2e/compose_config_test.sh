@@ -10,9 +10,9 @@ compose_file="$repo/deploy/docker-compose.yml"
 dockerfile="$repo/docker/Dockerfile"
 expected_services="cad export orchestrator registration scan"
 
-failures=0
-pass() { echo "PASS: $*"; }
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+# pass, fail (from this checkout, whichever REPO_ROOT is checked)
+# shellcheck source=deploy/lib/common.sh
+. "$(dirname "${BASH_SOURCE[0]}")/../../deploy/lib/common.sh"
 
 for f in "$compose_file" "$dockerfile"; do
   [ -f "$f" ] || { echo "FAIL: missing $f" >&2; exit 1; }

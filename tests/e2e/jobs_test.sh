@@ -17,17 +17,14 @@ set -euo pipefail
 
 build_dir="$(cd "${1:?usage: jobs_test.sh BUILD_DIR}" && pwd)"
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+# shellcheck source=deploy/lib/common.sh
+. "$repo/deploy/lib/common.sh"  # pass, fail, fatal, call, upload, wait_job, ...
 launch="$repo/deploy/launch.sh"
 lib="$repo/deploy/lib"  # the sample job's request builders
 work="$(mktemp -d "${TMPDIR:-/tmp}/seampath-jobs-test.XXXXXX")"
 run_dir="$work/run"
 started=0
-failures=0
 declare -a extra_pids=()  # services restarted by this test (launch.sh does not know them)
-
-pass() { echo "PASS: $*"; }
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-fatal() { echo "FAIL: $*" >&2; exit 1; }
 
 cleanup() {
   local rc=$1 pid name
@@ -37,20 +34,16 @@ cleanup() {
   if ((started)); then "$launch" stop --run-dir "$run_dir" >/dev/null 2>&1 || true; fi
   if ((rc != 0)); then
     for name in orchestrator registration; do
-      for f in "$run_dir/$name.log" "$work/$name-restarted.log"; do
-        [[ -s $f ]] && { echo "--- last lines of $f ---" >&2; tail -n 15 "$f" >&2; }
-      done
+      for f in "$run_dir/$name.log" "$work/$name-restarted.log"; do log_tail "$f" 15; done
     done
   fi
   rm -rf "$work"
   exit "$rc"
 }
-trap 'cleanup $?' EXIT
-trap 'exit 130' INT
-trap 'exit 143' TERM
+trap_cleanup
 
 # Hermetic: no SEAMPATH_* setting of the caller reaches the services.
-while IFS= read -r var; do unset "$var"; done < <(compgen -e | grep '^SEAMPATH_' || true)
+unset_seampath_env
 for tool in curl jq; do command -v $tool >/dev/null || fatal "$tool not found (deploy/install-deps.sh installs it)"; done
 workpiece="$build_dir/tools/workpiece/seampath-workpiece"
 [[ -x $workpiece ]] || fatal "missing $workpiece (build the default target first)"
@@ -61,34 +54,11 @@ export SEAMPATH_STEP_ATTEMPTS=6
 env_file="$("$launch" start --build-dir "$build_dir" --run-dir "$run_dir" --base-port 0 --auth 2>"$work/launch.err")" ||
   { cat "$work/launch.err" >&2; fatal "launch.sh start --auth failed"; }
 started=1
-set -a
-. "$env_file"
-set +a
+load_env_file "$env_file"
 orch=$SEAMPATH_ORCHESTRATOR_URL
 auth=(-H "Authorization: Bearer $SEAMPATH_TOKEN")
 
-call() {  # call METHOD URL [JSON]: prints the body; fails unless 2xx
-  local out code
-  out="$(curl -sS -m 60 "${auth[@]}" -X "$1" -H 'Content-Type: application/json' ${3:+--data-binary "$3"} \
-    -w '\n%{http_code}' "$2")" || fatal "$1 $2: curl failed"
-  code="${out##*$'\n'}"
-  [[ $code == 2* ]] || fatal "$1 $2 answered $code: ${out%$'\n'*}"
-  printf '%s' "${out%$'\n'*}"
-}
-upload() {  # upload FILE MEDIA_TYPE: prints the artifact id
-  curl -fsS -m 60 "${auth[@]}" -X POST -H "Content-Type: $2" --data-binary "@$1" "$orch/v1/artifacts" | jq -r .id
-}
 submit() { call POST "$orch/v1/jobs" "$1" | jq -r .id; }
-state_of() { curl -sS -m 10 "${auth[@]}" "$orch/v1/jobs/$1" | jq -r '.state // "unreachable"' 2>/dev/null || echo unreachable; }
-wait_final() {  # wait_final ID [SECONDS]: prints the job once final (or as last seen)
-  local deadline=$((SECONDS + ${2:-120})) state
-  while ((SECONDS < deadline)); do
-    state="$(state_of "$1")"
-    [[ $state == succeeded || $state == flagged || $state == failed || $state == cancelled ]] && break
-    sleep 0.1
-  done
-  call GET "$orch/v1/jobs/$1"
-}
 # argv_of PID PORT: the process's command line into the array `argv`, with --port PORT (a
 # service started on --port 0 must come back on the port the others know).
 argv_of() {
@@ -119,7 +89,7 @@ truth="$(jq -c .true_seam_points "$work/cell.json")"
 request="$(job_request "$work/cell.json" "$work/tjoint.ply")"
 
 # 1. The T-joint job.
-job="$(wait_final "$(submit "$request")")"
+job="$(wait_job "$(submit "$request")")"
 errors="$(jq -c --argjson truth "$truth" -f "$lib/seam-errors.jq" <<<"$job" 2>/dev/null)" || errors="[]"  # no result: fails below
 if [[ $(jq -r .state <<<"$job") == succeeded ]] && jq -e 'length == 3 and all(. < 0.3)' <<<"$errors" >/dev/null; then
   pass "T-joint job succeeded: $(jq -c 'map(. * 1000 | round / 1000)' <<<"$errors") mm from the true seam points"
@@ -141,7 +111,7 @@ else
 fi
 
 # 2. The skewed part is flagged and exports nothing.
-job="$(wait_final "$(submit "$(job_request "$work/cell-deformed.json" "$work/tjoint-skewed.ply")")")"
+job="$(wait_job "$(submit "$(job_request "$work/cell-deformed.json" "$work/tjoint-skewed.ply")")")"
 if jq -e '.state == "flagged" and .result.verdict == "flagged" and (.result.programs | length) == 0 and
     (.steps[] | select(.name == "export") | .state) == "skipped" and (.result.reasons | length) > 0' <<<"$job" >/dev/null; then
   pass "skewed part flagged, nothing exported: $(jq -c '[.result.reasons[] | .message // .]' <<<"$job")"
@@ -150,7 +120,7 @@ else
 fi
 
 # 3. Online mode: the picks land on the scanned mesh.
-job="$(wait_final "$(submit "$(job_request "$work/cell.json" "$work/tjoint.ply" online)")")"
+job="$(wait_job "$(submit "$(job_request "$work/cell.json" "$work/tjoint.ply" online)")")"
 if jq -e '.state == "succeeded" and .result.mode == "online" and (.result.control_points | length) == 3 and
     (.result.programs.rapid | type) == "string"' <<<"$job" >/dev/null; then
   pass "online mode: a path on the scan, $(jq -c --argjson truth "$truth" '[.result.control_points | to_entries[] | .key as $k |
@@ -174,7 +144,7 @@ for _ in $(seq 1 400); do  # until verify has failed once against the dead port
 done
 "${argv[@]}" </dev/null >"$work/registration-restarted.out" 2>"$work/registration-restarted.log" &
 extra_pids+=($!)
-job="$(wait_final "$id")"
+job="$(wait_job "$id")"
 if jq -e '.state == "succeeded" and ((.steps[] | select(.name == "verify") | .attempt) >= 2)' <<<"$job" >/dev/null; then
   pass "registration killed mid-job and restarted: the job finished ($(jq -c '.steps[] | select(.name == "verify") | {attempt}' <<<"$job"))"
 else
@@ -184,7 +154,7 @@ fi
 # 5. The orchestrator killed with SIGKILL mid-job, restarted on its data: none lost.
 ids=()
 for _ in 1 2 3; do ids+=("$(submit "$request")"); done
-for _ in $(seq 1 200); do [[ $(state_of "${ids[0]}") == running ]] && break; sleep 0.02; done
+for _ in $(seq 1 200); do [[ $(job_state "${ids[0]}") == running ]] && break; sleep 0.02; done
 orch_pid="$(cat "$run_dir/orchestrator.pid")"
 argv_of "$orch_pid" "${orch##*:}"
 kill -KILL "$orch_pid"
@@ -194,7 +164,7 @@ extra_pids+=($!)
 for _ in $(seq 1 100); do curl -fsS -m 2 "$orch/healthz" >/dev/null 2>&1 && break; sleep 0.1; done
 finished=0
 for id in "${ids[@]}"; do
-  [[ $(wait_final "$id" | jq -r .state) == succeeded ]] && finished=$((finished + 1))
+  [[ $(wait_job "$id" | jq -r .state) == succeeded ]] && finished=$((finished + 1))
 done
 if ((finished == ${#ids[@]})); then
   pass "orchestrator SIGKILLed with ${#ids[@]} jobs in flight and restarted: all ${#ids[@]} succeeded"
@@ -217,7 +187,7 @@ t0=$SECONDS
 done_count=0
 for f in "$work"/many/*.json; do
   id="$(jq -r '.id // empty' "$f")"
-  [[ -n $id ]] && [[ $(wait_final "$id" 300 | jq -r .state) == succeeded ]] && done_count=$((done_count + 1))
+  [[ -n $id ]] && [[ $(wait_job "$id" 300 | jq -r .state) == succeeded ]] && done_count=$((done_count + 1))
 done
 if ((accepted == 50 && done_count == 50 && wait_all == 0)); then
   pass "50 jobs submitted at once: all accepted and succeeded (the last within $((SECONDS - t0)) s)"

@@ -9,6 +9,8 @@ set -euo pipefail
 
 build_dir="${1:?usage: launcher_test.sh BUILD_DIR}"
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+# shellcheck source=deploy/lib/common.sh
+. "$repo/deploy/lib/common.sh"  # pass, fail, fatal, json_field, url_key, ...
 launch="$repo/deploy/launch.sh"
 services=(orchestrator cad scan registration export)
 
@@ -16,11 +18,6 @@ work="$(mktemp -d "${TMPDIR:-/tmp}/seampath-launcher-test.XXXXXX")"
 run_dir="$work/run"
 started=0
 stopped=0
-failures=0
-
-pass() { echo "PASS: $*"; }
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-fatal() { echo "FAIL: $*" >&2; exit 1; }
 
 cleanup() {
   local rc=$1 name
@@ -30,26 +27,12 @@ cleanup() {
     "$launch" stop --run-dir "$run_dir" >&2 || true
   fi
   if ((rc != 0)); then
-    for name in "${services[@]}"; do
-      if [[ -s $run_dir/$name.log ]]; then
-        echo "--- last lines of $name.log ---" >&2
-        tail -n 15 "$run_dir/$name.log" >&2
-      fi
-    done
+    for name in "${services[@]}"; do log_tail "$run_dir/$name.log" 15 "$name.log"; done
   fi
   rm -rf "$work"
   exit "$rc"
 }
-trap 'cleanup $?' EXIT
-trap 'exit 130' INT
-trap 'exit 143' TERM
-
-url_key() { echo "SEAMPATH_$(echo "$1" | tr '[:lower:]' '[:upper:]')_URL"; }
-
-# json_field NAME JSON: a top-level string or number field of a flat JSON object.
-json_field() {
-  sed -n -E "s/.*\"$1\"[[:space:]]*:[[:space:]]*(\"([^\"]*)\"|([0-9]+)).*/\2\3/p" <<<"$2"
-}
+trap_cleanup
 
 # flag_value PID FLAG: the argument after FLAG on the process's command line.
 flag_value() {
@@ -63,7 +46,7 @@ flag_value() {
 }
 
 # Hermetic: no SEAMPATH_* setting of the caller (tokens, a directory, ports) reaches the services.
-while IFS= read -r var; do unset "$var"; done < <(compgen -e | grep '^SEAMPATH_' || true)
+unset_seampath_env
 
 command -v curl >/dev/null || fatal "curl not found (deploy/install-deps.sh installs it)"
 for name in "${services[@]}"; do
@@ -79,10 +62,7 @@ if ! env_file="$("$launch" start --build-dir "$build_dir" --run-dir "$run_dir" -
 fi
 [[ $env_file == "$run_dir/seampath.env" && -f $env_file ]] ||
   fatal "launch.sh start printed '$env_file', expected the env file $run_dir/seampath.env"
-set -a
-# shellcheck source=/dev/null
-. "$env_file"
-set +a
+load_env_file "$env_file"
 pass "launch.sh start --base-port 0: env file $env_file"
 
 # 2. URLs on loopback, distinct ports, and every /healthz names its own service.
@@ -181,7 +161,7 @@ for name in "${services[@]}"; do
     fail "$name did not exit 0 on SIGTERM: $(grep -E "^$name " <<<"$stop_out" || echo 'not reported')"
   fi
   pid="$(cat "$run_dir/$name.pid")"
-  if kill -0 "$pid" 2>/dev/null && tr '\0' ' ' 2>/dev/null <"/proc/$pid/cmdline" | grep -q "seampath-$name"; then
+  if is_service_process "$pid" "$name"; then
     fail "$name (pid $pid) still running after stop"
     kill -KILL "$pid" 2>/dev/null || true
   fi

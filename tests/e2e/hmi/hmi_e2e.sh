@@ -13,6 +13,8 @@ build_dir="$(cd "${1:?usage: hmi_e2e.sh BUILD_DIR OUT_DIR PART}" && pwd)"
 out_dir="${2:?}"
 part="${3:?}"
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)"
+# shellcheck source=deploy/lib/common.sh
+. "$repo/deploy/lib/common.sh"  # trap_cleanup, unset_seampath_env, load_env_file, log_tail
 skip() { echo "SKIP: $*"; exit 77; }
 
 chromium="${SEAMPATH_CHROMIUM:-/usr/bin/chromium}"
@@ -26,22 +28,22 @@ for name in orchestrator cad scan registration export; do
 done
 
 # Hermetic: no SEAMPATH_* setting of the caller (tokens, a directory, ports) reaches the services.
-while IFS= read -r var; do unset "$var"; done < <(compgen -e | grep '^SEAMPATH_' || true)
+unset_seampath_env
 
 work="$(mktemp -d "${TMPDIR:-/tmp}/seampath-hmi-e2e.XXXXXX")"
 run_dir="$work/run"
 started=0
 cleanup() {
-  local rc=$?
-  trap - EXIT
+  local rc=$1 f
+  trap - EXIT INT TERM
   if ((started)); then "$repo/deploy/launch.sh" stop --run-dir "$run_dir" >/dev/null 2>&1 || true; fi
   if ((rc != 0 && rc != 77)) && [[ -d $run_dir ]]; then
-    for f in "$run_dir"/*.log; do echo "--- last lines of $(basename "$f") ---" >&2; tail -n 8 "$f" >&2; done
+    for f in "$run_dir"/*.log; do log_tail "$f" 8 "$(basename "$f")"; done
   fi
   rm -rf "$work"
   exit "$rc"
 }
-trap cleanup EXIT
+trap_cleanup
 
 workpiece="$build_dir/tools/workpiece/seampath-workpiece"
 "$workpiece" tjoint "$work/tjoint.ply"
@@ -59,10 +61,7 @@ auth=()
 started=1
 env_file="$("$repo/deploy/launch.sh" start --build-dir "$build_dir" --run-dir "$run_dir" --base-port 0 "${auth[@]}")" ||
   { started=0; echo "FAIL: launch.sh start failed"; exit 1; }
-set -a
-# shellcheck source=/dev/null
-. "$env_file"
-set +a
+load_env_file "$env_file"
 
 rm -rf "$out_dir" && mkdir -p "$out_dir"  # only this run's screenshots
 HMI_NODE_MODULES="$node_modules" HMI_CHROMIUM="$chromium" HMI_OUT="$out_dir" HMI_WORK="$work" HMI_CELL="$cell" \
