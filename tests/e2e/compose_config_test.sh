@@ -41,12 +41,15 @@ else
   fail "docker-compose config --services failed:"$'\n'"$services"
 fi
 
-# 3. Dockerfile: a build stage and a runtime stage.
+# 3. Dockerfile: multi-stage, with a stage named build, and the final stage not that one (the
+#    toolchain stays out of the image).
 from_count="$(grep -Eic '^[[:space:]]*FROM[[:space:]]' "$dockerfile" || true)"
-if [ "$from_count" -eq 2 ]; then
-  pass "Dockerfile has 2 FROM stages"
+last_from="$(grep -Ei '^[[:space:]]*FROM[[:space:]]' "$dockerfile" | tail -n 1)"
+if [ "$from_count" -ge 2 ] && grep -Eiq '^[[:space:]]*FROM[[:space:]].*[[:space:]]AS[[:space:]]+build[[:space:]]*$' "$dockerfile" &&
+   ! grep -Eiq '[[:space:]]AS[[:space:]]+build[[:space:]]*$' <<<"$last_from"; then
+  pass "Dockerfile has $from_count FROM stages, a build stage, and a final stage apart from it"
 else
-  fail "Dockerfile has $from_count FROM stages, expected 2"
+  fail "Dockerfile has $from_count FROM stages (last: $last_from); expected a build stage and a final stage apart from it"
 fi
 
 # 4. Dockerfile: the final stage switches to a user other than root.
