@@ -142,6 +142,8 @@ trap 'exit 130' INT TERM
 
 timing=()
 t0=$SECONDS
+# The stamp names the inputs as they were when the build read them, not after.
+inputs_at_start=$(inputs_hash)
 
 # --- 1. base images ---------------------------------------------------------------------------
 make_base() {
@@ -357,8 +359,11 @@ if [ $write_stamp -eq 1 ]; then
   {
     echo "# sha256 of the container image's inputs (deploy/build-image.sh --inputs-hash) when"
     echo "# deploy/build-image.sh last built and checked the image; .ci/run runs it when they differ."
-    inputs_hash
+    echo "$inputs_at_start"
   } > "$repo/$stamp_file"
-  echo "build-image: wrote $stamp_file"
+  echo "build-image: wrote $stamp_file ($inputs_at_start)"
+  if [ "$(inputs_hash)" != "$inputs_at_start" ]; then
+    echo "build-image: note: the inputs changed during this run; the stamp holds their hash at its start" >&2
+  fi
 fi
 echo "build-image: image built and checked"
