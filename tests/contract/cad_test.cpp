@@ -131,13 +131,13 @@ TEST_F(CadContract, PickGivesBoxEntryAndExactHit) {
   auto hits = nlohmann::json::parse(r.body)["hits"];
   ASSERT_EQ(hits.size(), 4u);
   EXPECT_EQ(hits[0]["hit"], true);
-  expect_point(hits[0]["p1"], 5, 5, 20);  // enters the bounding box at its top, z = 20
+  expect_point(hits[0]["p1"], 5, 5, 30);  // enters the bounding box (top z = 20) grown by 10 mm
   expect_point(hits[0]["p2"], 5, 5, 10);  // hits the cube's top face
   expect_point(hits[0]["normal"], 0, 0, 1);
   EXPECT_NEAR(hits[0]["distance"].get<double>(), 90, 1e-9);
   EXPECT_EQ(hits[1], nlohmann::json({{"hit", false}}));
   expect_point(hits[2]["p2"], 5, 5, 10, 1e-6);  // the principal point looks straight down
-  expect_point(hits[3]["p1"], 0, 5, 5);         // from the side, a non-unit direction
+  expect_point(hits[3]["p1"], -10, 5, 5);       // from the side (the box's face x = 0), a non-unit direction
   expect_point(hits[3]["p2"], 0, 5, 5);
   expect_point(hits[3]["normal"], -1, 0, 0);
 }
@@ -173,6 +173,46 @@ TEST_F(CadContract, PickRejectsZeroDirectionsAndNonUnitQuaternions) {
   EXPECT_TRUE(is_problem(post("/v1/meshes/" + id + "/pick", R"({"rays": []})"), 422));
   EXPECT_TRUE(is_problem(post("/v1/meshes/" + id + "/pick", R"({"rays": [)"), 400));
   EXPECT_TRUE(is_problem(post("/v1/meshes/" + id + "/pick", R"({"rays": []})", "text/plain"), 415));
+}
+
+// DESIGN.md §3: a hit on an outer face (here the cube's top, the top of its bounding box) still
+// gets an approach point: p1 lies on the box grown by the clearance, so u runs along the ray.
+TEST_F(CadContract, PicksOnOuterFacesGiveAPathInBothModes) {
+  const std::string id = load(kCube);
+  const nlohmann::json rays = {ray({2, 5, 100}, {0, 0, -1}), ray({8, 5, 100}, {0, 0, -1})};
+  struct Case {
+    nlohmann::json approach;
+    double approach_z;
+  };
+  for (const Case& c : {Case{nlohmann::json::object(), 20}, Case{{{"mode", "bbox"}, {"clearance_mm", 5}}, 15},
+                        Case{{{"mode", "offset"}, {"offset_mm", 30}}, 40}}) {
+    nlohmann::json body = {{"rays", rays}};
+    if (!c.approach.empty()) body["approach"] = c.approach;
+    auto r = post("/v1/meshes/" + id + "/path", body.dump());
+    ASSERT_EQ(r.status, 200u) << c.approach.dump() << ": " << r.body;
+    EXPECT_TRUE(matches_schema(r.body, "cad-path-response.schema.json"));
+    const auto cps = nlohmann::json::parse(r.body)["control_points"];
+    ASSERT_EQ(cps.size(), 2u);
+    for (std::size_t k = 0; k < 2; ++k) {
+      const double x = k == 0 ? 2 : 8;
+      expect_point(cps[k]["weld"]["position"], x, 5, 10);
+      expect_point(cps[k]["approach"]["position"], x, 5, c.approach_z);
+      expect_point(cps[k]["u"], 0, 0, c.approach.value("clearance_mm", 10.0) * -1);
+    }
+  }
+  auto bad = post("/v1/meshes/" + id + "/path",
+                  nlohmann::json{{"rays", rays}, {"approach", {{"clearance_mm", 0}}}}.dump());
+  ASSERT_TRUE(is_problem(bad, 422));
+  EXPECT_EQ(nlohmann::json::parse(bad.body)["errors"][0]["pointer"], "/approach/clearance_mm");
+  // A zero u can only come from points given as they are, and is refused there, with its pointer.
+  auto zero = post("/v1/meshes/" + id + "/path",
+                   nlohmann::json{{"points", {{{"p1", {2, 5, 30}}, {"p2", {2, 5, 10}}}, {{"p1", {8, 5, 10}}, {"p2", {8, 5, 10}}}}}}.dump());
+  ASSERT_TRUE(is_problem(zero, 422));
+  EXPECT_EQ(nlohmann::json::parse(zero.body)["errors"][0]["pointer"], "/points/1");
+  // The pick route takes the clearance too.
+  auto pick = post("/v1/meshes/" + id + "/pick", nlohmann::json{{"rays", rays}, {"clearance_mm", 2.5}}.dump());
+  ASSERT_EQ(pick.status, 200u) << pick.body;
+  expect_point(nlohmann::json::parse(pick.body)["hits"][0]["p1"], 2, 5, 12.5);
 }
 
 TEST_F(CadContract, PathFramesFollowTheMethod) {

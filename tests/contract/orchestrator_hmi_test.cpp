@@ -188,7 +188,7 @@ TEST_F(OrchestratorHmi, ProxiesMeshLoadingPickingAndPathFrames) {
   EXPECT_TRUE(matches_schema(pick.body, "cad-pick-response.schema.json"));
   auto hits = nlohmann::json::parse(pick.body)["hits"];
   ASSERT_EQ(hits.size(), 3u);
-  EXPECT_EQ(hits[0]["p1"], nlohmann::json({5.0, 5.0, 20.0}));  // bounding-box top
+  EXPECT_EQ(hits[0]["p1"], nlohmann::json({5.0, 5.0, 30.0}));  // bounding-box top (z = 20) grown by the 10 mm clearance
   EXPECT_EQ(hits[0]["p2"], nlohmann::json({5.0, 5.0, 10.0}));  // the cube's top face
   EXPECT_FALSE(hits[2]["hit"].get<bool>());
 

@@ -1,6 +1,6 @@
 // Control points by mouse click (paper §3, "through mouse clicks"): a click — not a drag, which
 // turns the view — becomes a ray from the camera through the pixel; the cad service picks it
-// (p1 = bounding-box entry, p2 = first hit) and builds the tool frames of the whole ordered path.
+// (p1 = entry into the bounding box grown by the clearance, p2 = first hit) and builds the tool frames of the whole ordered path.
 import { api } from './api.js';
 
 const CLICK_PX = 5;  // a press that moves further is an orbit/pan, not a pick

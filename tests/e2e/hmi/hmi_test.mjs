@@ -135,8 +135,9 @@ try {
     assert.deepEqual(cps, fromApi.control_points);  // what the HMI holds is what cad computes
     cps.forEach((cp, i) => {
       assert.ok(dist(cp.p2, expectedSeam[i]) < 1.5, `p2 ${cp.p2} is ${dist(cp.p2, expectedSeam[i])} mm off the seam point ${expectedSeam[i]}`);
-      const onBox = [0, 1, 2].some((a) => Math.abs(cp.p1[a] - cad.bbox.min[a]) < 1e-6 || Math.abs(cp.p1[a] - cad.bbox.max[a]) < 1e-6);
-      assert.ok(onBox, `p1 ${cp.p1} lies on the bounding box`);
+      // DESIGN.md §3: p1 lies on the bounding box grown by the 10 mm clearance.
+      const onBox = [0, 1, 2].some((a) => Math.abs(cp.p1[a] - (cad.bbox.min[a] - 10)) < 1e-6 || Math.abs(cp.p1[a] - (cad.bbox.max[a] + 10)) < 1e-6);
+      assert.ok(onBox, `p1 ${cp.p1} lies on the bounding box grown by 10 mm`);
       const p1 = markers.filter((m) => m.kind === 'p1')[i], p2 = markers.filter((m) => m.kind === 'p2')[i];
       assert.ok(dist(p1.position, cp.p1) < 1e-6 && dist(p2.position, cp.p2) < 1e-6, 'markers drawn at p1 and p2');
       const frame = markers.find((m) => m.kind === 'frame' && m.index === i);
@@ -151,7 +152,7 @@ try {
   await page.click('button[data-view=top]');  // from above, p1 (blue, on the box) and p2 (green) part
   await screenshot(page, 'three-points-from-above');
   await page.click('button[data-view=iso]');
-  pass('three clicks on the seam: p1 on the bounding box, p2 within 1.5 mm of the seam, frames x ∥ u, drawn where cad put them');
+  pass('three clicks on the seam: p1 on the bounding box grown by 10 mm, p2 within 1.5 mm of the seam, frames x ∥ u, drawn where cad put them');
 
   // Reorder and remove: the frames follow (q depends on the order).
   await page.click('#points li:nth-child(1) button[title="move down"]');

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -41,7 +42,9 @@ TEST(Picking, CubeFromAbove) {
   // Through the centre of the top face, i.e. exactly on the diagonal shared by triangles 2 and 3.
   const Pick p = pick_one(scene, cube, Ray{{0.5, 0.5, 5}, {0, 0, -1}});
   ASSERT_TRUE(p.hit);
-  EXPECT_VEC_NEAR(p.p1, Vec3(0.5, 0.5, 1), kTol);
+  // A hit on an outer face: p1 is the entry into the box grown by the 10 mm clearance (z = 11),
+  // so u = p2 − p1 = (0, 0, −10) runs along the ray.
+  EXPECT_VEC_NEAR(p.p1, Vec3(0.5, 0.5, 11), kTol);
   EXPECT_VEC_NEAR(p.p2, Vec3(0.5, 0.5, 1), kTol);
   EXPECT_TRUE(p.triangle == 2 || p.triangle == 3) << p.triangle;
   EXPECT_VEC_NEAR(p.normal, Vec3(0, 0, 1), kTol);  // computed: cube has no face_normals
@@ -54,7 +57,7 @@ TEST(Picking, CubeFromTheSide) {
   const RayScene scene(cube);
   const Pick p = pick_one(scene, cube, Ray{{-3, 0.25, 0.5}, {1, 0, 0}});
   ASSERT_TRUE(p.hit);
-  EXPECT_VEC_NEAR(p.p1, Vec3(0, 0.25, 0.5), kTol);
+  EXPECT_VEC_NEAR(p.p1, Vec3(-10, 0.25, 0.5), kTol);  // behind the ray's origin (x = −3): p1 keeps the clearance
   EXPECT_VEC_NEAR(p.p2, Vec3(0, 0.25, 0.5), kTol);
   EXPECT_EQ(p.triangle, 4u);  // z > y on the face x = 0: the half with corner (0,0,1)
   EXPECT_VEC_NEAR(p.normal, Vec3(-1, 0, 0), kTol);
@@ -71,11 +74,30 @@ TEST(Picking, MissesAndRaysStartingInside) {
   EXPECT_FALSE(pick_one(scene, cube, Ray{{2, 2, 5}, {0, 0, -1}}).hit);     // misses the box
   EXPECT_FALSE(pick_one(scene, cube, Ray{{0.5, 0.5, 5}, {0, 0, 1}}).hit);  // box behind the ray
   EXPECT_FALSE(pick_one(scene, cube, Ray{{-1, -1, 5}, {1, 1, 0}}).hit);    // passes above the box
-  // From inside: p1 is the origin itself, p2 the wall ahead (the cube's inside faces count).
+  // From inside: p2 is the wall ahead (the cube's inside faces count); p1 is still where the line
+  // enters the grown box, above the cube (z = 1 + 10), not the origin.
   const Pick inside = pick_one(scene, cube, Ray{{0.5, 0.25, 0.5}, {0, 0, -1}});
   ASSERT_TRUE(inside.hit);
-  EXPECT_VEC_NEAR(inside.p1, Vec3(0.5, 0.25, 0.5), kTol);
+  EXPECT_VEC_NEAR(inside.p1, Vec3(0.5, 0.25, 11), kTol);
   EXPECT_VEC_NEAR(inside.p2, Vec3(0.5, 0.25, 0), kTol);
+}
+
+TEST(Picking, ClearanceIsConfigurableAndHoldsForObliqueRays) {
+  const TriangleMesh cube = unit_cube();
+  const RayScene scene(cube);
+  // 45° onto the top face at (0.5, 0.5, 1): back along the ray the line leaves the box grown by
+  // c through its top (z = 1 + c) first, at x = 0.5 − c (still inside x ≥ −c), so |u| = c·√2.
+  const Ray oblique{{-1.5, 0.5, 3}, {1, 0, -1}};
+  for (const double c : {0.25, 10.0}) {
+    const Pick p = seampath::cad::pick(scene, cube, std::span<const Ray>(&oblique, 1), 1, c).front();
+    ASSERT_TRUE(p.hit);
+    EXPECT_VEC_NEAR(p.p2, Vec3(0.5, 0.5, 1), kTol);
+    EXPECT_VEC_NEAR(p.p1, Vec3(0.5 - c, 0.5, 1 + c), kTol);
+    EXPECT_NEAR((p.p2 - p.p1).norm(), c * std::sqrt(2.0), kTol);
+  }
+  const Ray down{{0.5, 0.5, 5}, {0, 0, -1}};
+  for (const double bad : {0.0, -1.0, std::numeric_limits<double>::infinity(), std::nan("")})
+    EXPECT_THROW(seampath::cad::pick(scene, cube, std::span<const Ray>(&down, 1), 1, bad), std::invalid_argument);
 }
 
 TEST(Picking, EmptyBatchAndMismatchedMesh) {
@@ -97,7 +119,7 @@ TEST(Picking, NonUnitDirectionGivesTheSamePointAndHalfT) {
   const Pick twice = pick_one(scene, cube, Ray{{0.3, 0.6, 5}, {0, 0, -2}});
   ASSERT_TRUE(unit.hit && twice.hit);
   EXPECT_VEC_NEAR(twice.p2, unit.p2, kTol);
-  EXPECT_VEC_NEAR(twice.p1, Vec3(0.3, 0.6, 1), kTol);
+  EXPECT_VEC_NEAR(twice.p1, Vec3(0.3, 0.6, 11), kTol);
   EXPECT_NEAR(twice.distance, 4.0, kTol);  // a distance, not a t
   EXPECT_NEAR(scene.intersect(Ray{{0.3, 0.6, 5}, {0, 0, -2}}).t, 2.0, kTol);
   EXPECT_NEAR(scene.intersect(Ray{{0.3, 0.6, 5}, {0, 0, -1}}).t, 4.0, kTol);
@@ -114,7 +136,7 @@ TEST(Picking, TiltedPlaneIsHitExactly) {
     const Pick p = pick_one(scene, plane, Ray{{x0, y0, 2000}, {0, 0, -1}});
     ASSERT_TRUE(p.hit);
     EXPECT_VEC_NEAR(p.p2, Vec3(x0, y0, x0 * k), kTol);
-    EXPECT_VEC_NEAR(p.p1, Vec3(x0, y0, L * k), kTol);  // top face of the bbox
+    EXPECT_VEC_NEAR(p.p1, Vec3(x0, y0, L * k + 10), kTol);  // top face of the bbox, grown by 10 mm
     EXPECT_VEC_NEAR(p.normal, Vec3(-std::sin(std::numbers::pi / 6), 0, std::cos(std::numbers::pi / 6)), kTol);
   }
 }

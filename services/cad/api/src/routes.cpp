@@ -129,17 +129,19 @@ http::Response CadService::pick(http::Request& req) {
   // skips the JSON parse and schema walk that dominate a 10,000-ray JSON request.
   const bool binary = req.headers.get("content-type") == kBinaryRaysMediaType;
   tl::expected<std::vector<raycast::Ray>, http::Response> rays;
+  double clearance_mm = cad::kDefaultClearanceMm;  // a binary body takes the default
   if (binary) {
     rays = decode_binary_rays(req.body, kMaxPickRays);
   } else {
     auto body = service::parse_json_request(req, "cad-pick-request.schema.json");
     if (!body) return body.error();
     rays = decode_rays((*body)["rays"], "/rays");
+    clearance_mm = body->value("clearance_mm", clearance_mm);  // schema: positive, bounded
   }
   if (!rays) return rays.error();
   auto mesh = mesh_of(req);
   if (!mesh) return mesh.error();
-  const auto picks = cad::pick(*(*mesh)->scene, (*mesh)->loaded.mesh, *rays);
+  const auto picks = cad::pick(*(*mesh)->scene, (*mesh)->loaded.mesh, *rays, 0, clearance_mm);
   return http::json_response(200, encode_picks(picks));
 }
 
@@ -150,10 +152,12 @@ http::Response CadService::path(http::Request& req) {
   if (!mesh) return mesh.error();
   std::vector<path::ControlPointInput> points;
   const std::string list = body->contains("rays") ? "/rays" : "/points";
+  const nlohmann::json approach = body->value("approach", nlohmann::json::object());
   if (body->contains("rays")) {
     auto rays = decode_rays((*body)["rays"], "/rays");
     if (!rays) return rays.error();
-    const auto picks = cad::pick(*(*mesh)->scene, (*mesh)->loaded.mesh, *rays);
+    const double clearance_mm = approach.value("clearance_mm", cad::kDefaultClearanceMm);  // schema: positive
+    const auto picks = cad::pick(*(*mesh)->scene, (*mesh)->loaded.mesh, *rays, 0, clearance_mm);
     for (std::size_t i = 0; i < picks.size(); ++i) {
       if (!picks[i].hit) return field_problem("/rays/" + std::to_string(i), "the ray misses the mesh");
       points.push_back({picks[i].p1, picks[i].p2});
@@ -170,11 +174,8 @@ http::Response CadService::path(http::Request& req) {
     }
   }
   path::PathOptions options;
-  if (body->contains("approach")) {
-    const auto& a = (*body)["approach"];
-    if (a.value("mode", "bbox") == "offset") options.approach = path::ApproachMode::offset;
-    options.offset_mm = a.value("offset_mm", options.offset_mm);
-  }
+  if (approach.value("mode", "bbox") == "offset") options.approach = path::ApproachMode::offset;
+  options.offset_mm = approach.value("offset_mm", options.offset_mm);
   auto frames = path::build_path(points, options);
   if (!frames) return problem_for(frames.error(), list);
   nlohmann::json out = nlohmann::json::array();

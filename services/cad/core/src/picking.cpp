@@ -1,5 +1,6 @@
-// DESIGN.md §3: p1 (bounding-box entry, the approach point) and p2 (exact first hit, the weld
-// point) for each pick ray, and the pinhole unprojection of an HMI click.
+// DESIGN.md §3: p2 (exact first hit, the weld point) and p1 (the entry into the bounding box
+// grown by the clearance, the approach point) for each pick ray, and the pinhole unprojection of
+// an HMI click.
 #include "seampath/cad/picking.hpp"
 
 #include <algorithm>
@@ -18,16 +19,24 @@ using geom::Vec3;
 // prefetches the block's face normals together (one cache miss each on a large mesh).
 constexpr std::size_t kBlock = 64;
 
-Pick to_pick(const raycast::Ray& ray, const raycast::RayHit& hit, const geom::Aabb& box, const geom::TriangleMesh& mesh) {
+struct Boxes {
+  geom::Aabb mesh;     // the hit must lie on the ray inside this one
+  geom::Aabb grown;    // p1 lies on this one's surface
+};
+
+Pick to_pick(const raycast::Ray& ray, const raycast::RayHit& hit, const Boxes& boxes, const geom::TriangleMesh& mesh) {
   Pick pick;
   if (!hit.hit) return pick;
   // A ray missing the box cannot hit a triangle inside it: reported as a miss even if float
   // rounding in Embree grazed one.
-  const auto interval = ray_box_interval(ray, box);
-  if (!interval) return pick;
-  pick.hit = true;
-  pick.p1 = ray.origin + interval->first * ray.direction;
+  if (!ray_box_interval(ray, boxes.mesh)) return pick;
   pick.p2 = ray.origin + hit.t * ray.direction;
+  // Back from p2 along the ray until the line leaves the grown box: p2 lies inside it, at least
+  // the clearance from each of its faces, so the exit is never at p2 itself.
+  const auto back = ray_box_interval(raycast::Ray{pick.p2, -ray.direction}, boxes.grown);
+  if (!back || !std::isfinite(back->second)) return pick;
+  pick.hit = true;
+  pick.p1 = pick.p2 - back->second * ray.direction;
   pick.triangle = hit.triangle;
   pick.u = hit.u;
   pick.v = hit.v;
@@ -39,7 +48,7 @@ Pick to_pick(const raycast::Ray& ray, const raycast::RayHit& hit, const geom::Aa
   return pick;
 }
 
-void pick_block(const raycast::RayScene& scene, const geom::TriangleMesh& mesh, const geom::Aabb& box,
+void pick_block(const raycast::RayScene& scene, const geom::TriangleMesh& mesh, const Boxes& box,
                 std::span<const raycast::Ray> rays, Pick* out) {
   raycast::RayHit hits[kBlock];
   // Search from the ray origin, not from t_enter: a hit exactly on the box face must count.
@@ -74,13 +83,19 @@ std::optional<std::pair<double, double>> ray_box_interval(const raycast::Ray& ra
 }
 
 std::vector<Pick> pick(const raycast::RayScene& scene, const geom::TriangleMesh& mesh, std::span<const raycast::Ray> rays,
-                       unsigned threads) {
+                       unsigned threads, double clearance_mm) {
   // The scene keeps the box of the mesh it was built from: a single click on a large mesh must
   // not rescan its vertices. The count check catches a scene paired with another mesh.
   if (scene.triangle_count() != mesh.triangles.size())
     throw std::invalid_argument("pick: the scene was built from a different mesh");
+  if (!(clearance_mm > 0) || !std::isfinite(clearance_mm))
+    throw std::invalid_argument("pick: the clearance must be a positive number of mm");
   std::vector<Pick> picks(rays.size());
-  const geom::Aabb& box = scene.bounds();
+  Boxes box{scene.bounds(), scene.bounds()};
+  if (!box.grown.empty()) {
+    box.grown.min.array() -= clearance_mm;
+    box.grown.max.array() += clearance_mm;
+  }
   raycast::parallel_ray_chunks(rays.size(), threads, [&](std::size_t begin, std::size_t end) {
     for (std::size_t b = begin; b < end; b += kBlock)
       pick_block(scene, mesh, box, rays.subspan(b, std::min(kBlock, end - b)), picks.data() + b);

@@ -1,6 +1,7 @@
 #pragma once
-// DESIGN.md §3: a pick is a ray; p1 = where it enters the mesh's bounding box (approach point),
-// p2 = its first exact hit on the triangles (the weld point).
+// DESIGN.md §3: a pick is a ray; p2 = its first exact hit on the triangles (the weld point),
+// p1 = where the ray's line enters the mesh's bounding box grown by a clearance (the approach
+// point), so that p1 ≠ p2 even for a hit on an outer face and u = p2 − p1 runs along the ray.
 #include <optional>
 #include <span>
 #include <utility>
@@ -24,13 +25,19 @@ struct Pick {
 // Slab test: the [t_enter, t_exit] interval of the ray inside the box, if any (t ≥ 0 only).
 std::optional<std::pair<double, double>> ray_box_interval(const raycast::Ray& ray, const geom::Aabb& box);
 
-// p1 = origin + max(t_enter, 0)·d (a ray starting inside the box enters at its origin), with the
-// box of the mesh the scene was built from (RayScene::bounds()); p2 = the scene's refined hit.
-// A ray that misses the box or the triangles gives hit = false. normal = mesh.face_normals[i]
-// when the mesh has them, else RayHit::normal. Parallel over `threads` (0 = one per core).
-// Throws std::invalid_argument when the scene's triangle count differs from the mesh's.
+// Clearance of the approach point beyond the mesh's bounding box, by default (DESIGN.md §3).
+inline constexpr double kDefaultClearanceMm = 10.0;
+
+// p2 = the scene's refined hit; p1 = p2 − s·d, where the line through p2 along the ray leaves
+// the box of the mesh the scene was built from (RayScene::bounds()) grown by clearance_mm on
+// every side, going back from p2. p1 does not depend on where the ray starts (a camera inside the
+// clearance still gets an approach point outside it), and |p2 − p1| ≥ clearance_mm. A ray that
+// misses the box or the triangles gives hit = false. normal = mesh.face_normals[i] when the mesh
+// has them, else RayHit::normal. Parallel over `threads` (0 = one per core). Throws
+// std::invalid_argument when the scene's triangle count differs from the mesh's, or for a
+// clearance that is not a positive finite number.
 std::vector<Pick> pick(const raycast::RayScene& scene, const geom::TriangleMesh& mesh, std::span<const raycast::Ray> rays,
-                       unsigned threads = 0);
+                       unsigned threads = 0, double clearance_mm = kDefaultClearanceMm);
 
 // An HMI click: pixel (u, v) of a pinhole camera (OpenCV convention: z forward, x right, y down;
 // pose = camera → base) unprojected to a ray from the camera centre.
