@@ -21,6 +21,13 @@ find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 add_library(seampath_nanoflann INTERFACE)
 target_include_directories(seampath_nanoflann SYSTEM INTERFACE ${NANOFLANN_INCLUDE_DIR})
 
+# liblzf (Marc Lehmann's LZF, the format of PCD's binary_compressed): Debian ships no CMake config.
+find_path(LZF_INCLUDE_DIR lzf.h PATH_SUFFIXES liblzf REQUIRED)
+find_library(LZF_LIBRARY lzf REQUIRED)
+add_library(seampath_lzf INTERFACE)
+target_include_directories(seampath_lzf SYSTEM INTERFACE ${LZF_INCLUDE_DIR})
+target_link_libraries(seampath_lzf INTERFACE ${LZF_LIBRARY})
+
 find_path(VALIJSON_INCLUDE_DIR valijson/validator.hpp REQUIRED)
 add_library(seampath_valijson INTERFACE)
 target_include_directories(seampath_valijson SYSTEM INTERFACE ${VALIJSON_INCLUDE_DIR})

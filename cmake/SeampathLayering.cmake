@@ -32,7 +32,7 @@ function(seampath_check_layering)
       set(links "")
     endif()
     foreach(dep IN LISTS links)
-      if(NOT dep MATCHES "^seampath_" OR dep STREQUAL "seampath_warnings" OR dep MATCHES "^seampath_(nanoflann|valijson|proto_json)$")
+      if(NOT dep MATCHES "^seampath_" OR dep STREQUAL "seampath_warnings" OR dep MATCHES "^seampath_(nanoflann|valijson|lzf|proto_json)$")
         continue()  # external libraries and build helpers
       endif()
       seampath_service_of(${dep} theirs)

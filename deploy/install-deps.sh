@@ -10,7 +10,7 @@ PACKAGES=(
   # libraries of DESIGN.md section 7
   libeigen3-dev libpcl-dev libopencv-dev libassimp-dev
   libboost-dev libboost-system-dev libboost-program-options-dev
-  nlohmann-json3-dev libembree-dev libnanoflann-dev libvalijson-dev
+  nlohmann-json3-dev libembree-dev libnanoflann-dev libvalijson-dev liblzf-dev
   libsqlite3-dev libspdlog-dev libfmt-dev libexpected-dev libssl-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev wrk docker-compose

@@ -57,7 +57,7 @@ RUN seampath-extra-ca add \
         build-essential cmake ninja-build pkg-config ca-certificates \
         libeigen3-dev libpcl-dev libopencv-dev libassimp-dev \
         libboost-dev libboost-system-dev libboost-program-options-dev \
-        nlohmann-json3-dev libembree-dev libnanoflann-dev libvalijson-dev \
+        nlohmann-json3-dev libembree-dev libnanoflann-dev libvalijson-dev liblzf-dev \
         libsqlite3-dev libspdlog-dev libfmt-dev libexpected-dev libssl-dev \
         libgtest-dev libgmock-dev libbenchmark-dev \
         nodejs npm \

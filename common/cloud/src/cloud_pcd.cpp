@@ -1,9 +1,9 @@
 // PCD reader, header parsed here. Data "ascii" and "binary" are decoded directly;
-// "binary_compressed" is LZF-decompressed with PCL's lzfDecompress (the one PCL call: the light
-// pcl/io/lzf.h, so no PCDReader, no temporary file and no heavy PCL headers in this file).
+// "binary_compressed" is LZF-decompressed with liblzf (PCL writes Marc Lehmann's LZF format), so
+// no PCDReader, no temporary file and no PCL library at all.
 #include <array>
 
-#include <pcl/io/lzf.h>
+#include <lzf.h>
 
 #include "cloud_parse.hpp"
 
@@ -186,8 +186,7 @@ ParseResult parse_pcd(std::string_view bytes) {
       return tl::unexpected(std::string("PCD: compressed sizes inconsistent"));
     }
     std::string plain(sizes[1], '\0');
-    if (n > 0 && pcl::lzfDecompress(body.data() + sizeof sizes, sizes[0], plain.data(), sizes[1]) !=
-                     sizes[1]) {
+    if (n > 0 && lzf_decompress(body.data() + sizeof sizes, sizes[0], plain.data(), sizes[1]) != sizes[1]) {
       return tl::unexpected(std::string("PCD: LZF decompression failed"));
     }
     // Decompressed data is field-major: all values of field 0, then of field 1, ...
