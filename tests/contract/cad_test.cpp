@@ -213,6 +213,11 @@ TEST_F(CadContract, PicksOnOuterFacesGiveAPathInBothModes) {
   auto pick = post("/v1/meshes/" + id + "/pick", nlohmann::json{{"rays", rays}, {"clearance_mm", 2.5}}.dump());
   ASSERT_EQ(pick.status, 200u) << pick.body;
   expect_point(nlohmann::json::parse(pick.body)["hits"][0]["p1"], 2, 5, 12.5);
+  for (const double clearance : {0.0, -1.0, 1e6}) {
+    auto refused = post("/v1/meshes/" + id + "/pick", nlohmann::json{{"rays", rays}, {"clearance_mm", clearance}}.dump());
+    ASSERT_TRUE(is_problem(refused, 422)) << clearance;
+    EXPECT_EQ(nlohmann::json::parse(refused.body)["errors"][0]["pointer"], "/clearance_mm");
+  }
 }
 
 TEST_F(CadContract, PathFramesFollowTheMethod) {

@@ -127,6 +127,13 @@ TEST_F(OrchestratorJobs, InvalidRequestsAreRefusedWithPointers) {
   r = submit(bad_threshold);
   ASSERT_TRUE(is_problem(r, 422));
   EXPECT_EQ(nlohmann::json::parse(r.body)["errors"][0]["pointer"], "/thresholds/global_rmse_mm");
+  for (const double clearance : {0.0, -5.0, 1e6}) {  // the approach clearance must be positive and bounded
+    auto bad_clearance = good;
+    bad_clearance["path"]["approach"] = {{"clearance_mm", clearance}};
+    r = submit(bad_clearance);
+    ASSERT_TRUE(is_problem(r, 422)) << clearance;
+    EXPECT_EQ(nlohmann::json::parse(r.body)["errors"][0]["pointer"], "/path/approach/clearance_mm");
+  }
   auto clouds_only = good;
   clouds_only["scans"] = {{{"cloud", good["cad"]["artifact"]}}};
   r = submit(clouds_only);

@@ -6,8 +6,8 @@
 // that triangle, as RayScene does.
 #include <array>
 #include <cmath>
-#include <span>
 #include <limits>
+#include <span>
 
 #include "visible_parallel.hpp"
 #include "visible_view.hpp"
