@@ -1,3 +1,4 @@
+add_subdirectory(sweep)
 add_subdirectory(unit)
 add_subdirectory(contract)
 add_subdirectory(e2e)

@@ -4,6 +4,6 @@
 file(GLOB SEAMPATH_REGISTRATION_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 seampath_library(seampath_registration_core
   SOURCES ${SEAMPATH_REGISTRATION_CORE_SOURCES}
-  PUBLIC_DEPS seampath_geometry seampath_path tl::expected Eigen3::Eigen
-  PRIVATE_DEPS seampath_nanoflann seampath_raycast seampath_parallel seampath_cloud
+  PUBLIC_DEPS seampath_geometry seampath_path seampath_cloud tl::expected Eigen3::Eigen
+  PRIVATE_DEPS seampath_nanoflann seampath_raycast seampath_parallel
     pcl_common pcl_features pcl_search pcl_kdtree pcl_registration)

@@ -103,6 +103,35 @@ std::vector<Pick> pick(const raycast::RayScene& scene, const geom::TriangleMesh&
   return picks;
 }
 
+std::vector<Pick> pick_on_points(const cloud::PointProbe& probe, const geom::Aabb& bounds,
+                                 std::span<const raycast::Ray> rays, double clearance_mm) {
+  if (!(clearance_mm > 0) || !std::isfinite(clearance_mm))
+    throw std::invalid_argument("pick_on_points: the clearance must be a positive number of mm");
+  const cloud::LineProbeOptions options;
+  geom::Aabb near = bounds, grown = bounds;
+  if (!bounds.empty()) {
+    near.min.array() -= options.max_radius_mm, near.max.array() += options.max_radius_mm;
+    grown.min.array() -= clearance_mm, grown.max.array() += clearance_mm;
+  }
+  std::vector<Pick> picks(rays.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const raycast::Ray& ray = rays[i];
+    const auto span = ray_box_interval(ray, near);
+    if (!span) continue;
+    const cloud::LineProbe hit = probe.probe_ray(ray.origin, ray.direction, span->first, span->second, options);
+    if (!hit.hit) continue;
+    Pick& p = picks[i];
+    p.p2 = hit.point;
+    const auto back = ray_box_interval(raycast::Ray{p.p2, -ray.direction}, grown);
+    if (!back || !std::isfinite(back->second)) continue;
+    p.hit = true;
+    p.p1 = p.p2 - back->second * ray.direction;
+    p.distance = (p.p2 - ray.origin).norm();
+    p.normal = hit.normal;
+  }
+  return picks;
+}
+
 raycast::Ray unproject(const PinholeCamera& camera, double u, double v) {
   // OpenCV pinhole: pixel (u, v) ↔ camera-frame direction ((u − cx)/fx, (v − cy)/fy, 1).
   const Vec3 d_camera((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1.0);

@@ -12,14 +12,20 @@ using namespace registration;
 nlohmann::json encode_conditioning(const Conditioning& c) {
   nlohmann::json weak = nlohmann::json::array();
   for (const WeakDirection& w : c.weak) {
-    weak.push_back({{"kind", w.translation ? "translation" : "rotation"},
-                    {"axis", geom::encode_point(w.axis)},
-                    {"ratio", w.ratio},
-                    {"description", w.description}});
+    // An infinite expected error (no information at all) is null: JSON has no infinity.
+    auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+    nlohmann::json j = {{"kind", w.translation ? "translation" : "rotation"},
+                        {"axis", geom::encode_point(w.axis)},
+                        {"ratio", w.ratio},
+                        {"expected_error_mm", finite(w.expected_error_mm)},
+                        {"description", w.description}};
+    if (!w.translation) j["expected_error_deg"] = finite(w.expected_error_deg);
+    weak.push_back(std::move(j));
   }
   nlohmann::json eigenvalues = nlohmann::json::array();
   for (int k = 0; k < 6; ++k) eigenvalues.push_back(c.eigenvalues(k));
   return {{"ratio", c.ratio}, {"eigenvalues", std::move(eigenvalues)}, {"length_scale_mm", c.length_scale_mm},
+          {"noise_mm", c.noise_mm},
           {"centre", geom::encode_point(c.centre)}, {"weak", std::move(weak)}};
 }
 
@@ -64,6 +70,8 @@ nlohmann::json encode_control_point(std::size_t index, const TranslatedControlPo
                       {"orientation", geom::encode_quaternion(p.orientation)},
                       {"u", geom::encode_point(p.u)}};
   if (!p.missed) j["surface_normal"] = geom::encode_point(p.surface_normal);
+  if (p.missed && !p.miss_reason.empty()) j["miss_reason"] = p.miss_reason;
+  if (p.on_seam) j["on_seam"] = true, j["lateral_mm"] = p.lateral_mm;
   return j;
 }
 
@@ -98,8 +106,11 @@ nlohmann::json encode_verify(const VerifyResult& r, double residual_gate_mm) {
   for (std::size_t k = 0; k < r.control_points.size(); ++k) points.push_back(encode_control_point(k, r.control_points[k]));
   // Not registered: the core's NaN becomes null, which JSON can carry and a reader cannot mistake for 0.
   nlohmann::json global = std::isfinite(r.verdict.global_rmse_mm) ? nlohmann::json(r.verdict.global_rmse_mm) : nlohmann::json();
+  nlohmann::json notes = nlohmann::json::array();
+  for (const VerdictNote& n : r.verdict.notes) notes.push_back({{"kind", n.code}, {"message", n.message}});
   return {{"verdict", to_string(r.verdict.verdict)},
           {"reasons", std::move(reasons)},
+          {"notes", std::move(notes)},
           {"global_rmse_mm", std::move(global)},
           {"local_rmse_mm", r.verdict.local_rmse_mm},
           {"residuals", encode_residuals(r.residuals, residual_gate_mm)},

@@ -27,6 +27,7 @@ registration::VerifyOptions verify_options(const nlohmann::json& body, const reg
   o.residual_gate_mm = body.value("residual_gate_mm", 0.0);
   o.control_points.search_mm = body.value("control_point_search_mm", o.control_points.search_mm);
   o.verdict = body.value("thresholds", o.verdict);
+  o.control_point_visibility = body.value("control_point_visibility", o.control_point_visibility);
   return o;
 }
 

@@ -1,12 +1,16 @@
-// How well the scan constrains the pose (issue 5: say so rather than report a false precision).
-// The point-to-plane normal matrix Σ w·J·Jᵀ, J = [(p − c)×n / L; n], has one eigenvalue per
-// direction of motion; L (the RMS radius of the pairs about c) turns rotations into millimetres
-// of motion at the sample's scale, so rotation and translation eigenvalues compare. A direction
-// whose eigenvalue is a tiny fraction of the largest can move without changing the residual:
-// two flat plates meeting at a straight seam let the part slide along the seam.
+// How well the scan constrains the pose (issue 5: say so rather than report a false precision;
+// issue 15: judge it in absolute terms). The point-to-plane normal matrix Σ w·J·Jᵀ,
+// J = [(p − c)×n / L; n], has one eigenvalue per direction of motion; L (the RMS radius of the
+// pairs about c) turns rotations into millimetres of motion at the sample's scale. n is the CAD
+// sample's normal where it has one: the part's geometry, not the scan's noisy normals, says which
+// motions change the distances (two flat plates at a straight seam give exactly nothing along
+// it; a small block's face gives what its pairs give). A direction's expected error is
+// σ / √(Σw · λ), σ the pairs' RMS distance (at least kNoiseFloorMm): a small feature that
+// fixes a direction counts, however small next to the strongest direction.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include <Eigen/Eigenvalues>
 
@@ -15,6 +19,8 @@
 namespace seampath::registration::detail {
 
 namespace {
+constexpr double kNoiseFloorMm = 0.02;  // exact synthetic data must not look infinitely precise
+
 std::string vec_text(const geom::Vec3& v) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "[%.3f, %.3f, %.3f]", v.x(), v.y(), v.z());
@@ -22,7 +28,7 @@ std::string vec_text(const geom::Vec3& v) {
 }
 }  // namespace
 
-Conditioning conditioning_of(const Correspondences& c, double weak_ratio) {
+Conditioning conditioning_of(const Correspondences& c, const WeakThresholds& weak) {
   Conditioning out;
   geom::Vec3 centre = geom::Vec3::Zero();
   double wsum = 0;
@@ -37,8 +43,9 @@ Conditioning conditioning_of(const Correspondences& c, double weak_ratio) {
   Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
   for (std::size_t i = 0; i < c.p.size(); ++i) {
     if (!(c.w[i] > 0)) continue;
+    const geom::Vec3& n = c.np[i].squaredNorm() > 0.25 ? c.np[i] : c.nq[i];
     Eigen::Matrix<double, 6, 1> J;
-    J << (c.p[i] - centre).cross(c.nq[i]) / L, c.nq[i];
+    J << (c.p[i] - centre).cross(n) / L, n;
     A.selfadjointView<Eigen::Upper>().rankUpdate(J, c.w[i]);
   }
   A = A.selfadjointView<Eigen::Upper>();
@@ -50,17 +57,31 @@ Conditioning conditioning_of(const Correspondences& c, double weak_ratio) {
   out.centre = centre;
   const double top = out.eigenvalues(5);
   out.ratio = top > 0 ? std::max(out.eigenvalues(0), 0.0) / top : 0;
+  double d2 = 0, dw = 0;
+  for (std::size_t i = 0; i < c.p.size(); ++i)
+    if (c.w[i] > 0) d2 += c.w[i] * c.d[i] * c.d[i], dw += c.w[i];
+  out.noise_mm = std::max(dw > 0 ? std::sqrt(d2 / dw) : 0.0, kNoiseFloorMm);
+  for (int k = 0; k < 6; ++k) {
+    const double lambda = std::max(out.eigenvalues(k), 0.0);
+    out.expected_error_mm(k) = lambda > 0 ? out.noise_mm / std::sqrt(wsum * lambda) : std::numeric_limits<double>::infinity();
+  }
   for (int k = 0; k < 6; ++k) {
     const double ratio = top > 0 ? std::max(out.eigenvalues(k), 0.0) / top : 0;
-    if (ratio >= weak_ratio) break;
+    if (ratio >= weak.ratio && out.expected_error_mm(k) <= weak.mm) break;
     const Eigen::Matrix<double, 6, 1> v = out.eigenvectors.col(k);
     WeakDirection w;
     w.translation = v.tail<3>().norm() >= v.head<3>().norm();
     w.axis = (w.translation ? v.tail<3>() : v.head<3>()).normalized();
     if (w.axis.maxCoeff() < -w.axis.minCoeff()) w.axis = -w.axis;  // largest component positive
     w.ratio = ratio;
-    char buf[64];
-    std::snprintf(buf, sizeof buf, " (λ/λmax = %.2g)", ratio);
+    w.index = k;
+    w.expected_error_mm = out.expected_error_mm(k);
+    w.expected_error_deg = w.expected_error_mm / L * 180 / M_PI;
+    char buf[96];
+    if (w.translation)
+      std::snprintf(buf, sizeof buf, " (expected error %.3g mm from the scan's noise)", w.expected_error_mm);
+    else
+      std::snprintf(buf, sizeof buf, " (expected error %.3g° from the scan's noise)", w.expected_error_deg);
     w.description = (w.translation ? "translation along " : "rotation about ") + vec_text(w.axis) +
                     (w.translation ? std::string() : " through " + vec_text(centre)) + buf;
     out.weak.push_back(std::move(w));
@@ -68,7 +89,7 @@ Conditioning conditioning_of(const Correspondences& c, double weak_ratio) {
   return out;
 }
 
-Eigen::Isometry3d without_weak_directions(const Eigen::Isometry3d& step, const Conditioning& cond, double weak_ratio) {
+Eigen::Isometry3d without_weak_directions(const Eigen::Isometry3d& step, const Conditioning& cond) {
   const double top = cond.eigenvalues(5);
   if (!(top > 0)) return step;
   const Eigen::AngleAxisd aa(step.linear());
@@ -78,7 +99,7 @@ Eigen::Isometry3d without_weak_directions(const Eigen::Isometry3d& step, const C
   x << aa.angle() * aa.axis() * L, step * c - c;  // [L·a; displacement of the centre]
   Eigen::Matrix<double, 6, 1> kept = Eigen::Matrix<double, 6, 1>::Zero();
   for (int k = 0; k < 6; ++k)
-    if (std::max(cond.eigenvalues(k), 0.0) / top >= weak_ratio)
+    if (std::none_of(cond.weak.begin(), cond.weak.end(), [&](const WeakDirection& w) { return w.index == k; }))
       kept += cond.eigenvectors.col(k) * cond.eigenvectors.col(k).dot(x);
   const geom::Vec3 a = kept.head<3>() / L;
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();

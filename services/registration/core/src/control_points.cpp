@@ -30,8 +30,11 @@ tl::expected<std::vector<TranslatedControlPoint>, Error> translate_control_point
     t.registered = T * cp.weld;
     t.u = (T.linear() * cp.u).normalized();
     t.orientation = geom::canonical_sign(Eigen::Quaterniond(T.linear() * cp.frame.rotation).normalized());
-    const LineHit hit = scan.intersect_line(t.registered, t.u, options.search_mm);
+    const LineHit hit = scan.intersect_line(t.registered, t.u, options.search_mm, options.probe);
     t.missed = !hit.hit;
+    t.miss_reason = hit.miss;
+    t.on_seam = hit.seam;
+    t.lateral_mm = hit.lateral_mm;
     t.translated = hit.hit ? hit.point : t.registered;
     t.offset_mm = hit.hit ? hit.t : 0;
     t.deviation_mm = (t.translated - t.registered).norm();

@@ -105,7 +105,7 @@ tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, 
     res.converged = false;
   } else {
     detail::robust_weights(c, options);
-    res.conditioning = detail::conditioning_of(c, options.weak_direction_ratio);
+    res.conditioning = detail::conditioning_of(c, detail::weak_thresholds(options));
   }
   res.stop_message = describe_stop(res, run.cycle, options);
   res.warnings = result_warnings(res, options);

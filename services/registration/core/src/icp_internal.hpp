@@ -48,11 +48,18 @@ double robust_weights(Correspondences& c, const IcpOptions& o);
 std::optional<Eigen::Isometry3d> solve_step(const Correspondences& c, IcpMethod method, unsigned threads,
                                            double null_ratio = 0);
 
-Conditioning conditioning_of(const Correspondences& c, double weak_ratio);
+// A direction is weak where its expected error exceeds mm (a rotation: mm of motion at the
+// sample's length scale) or its λ/λmax is below ratio.
+struct WeakThresholds {
+  double mm = 0.1;
+  double ratio = 0;
+};
+inline WeakThresholds weak_thresholds(const IcpOptions& o) { return {o.weak_direction_mm, o.weak_direction_ratio}; }
+Conditioning conditioning_of(const Correspondences& c, const WeakThresholds& weak);
 
 // The step without its components along cond's weak directions (twist about cond.centre, the
 // rotation scaled by cond.length_scale_mm as in the conditioning matrix).
-Eigen::Isometry3d without_weak_directions(const Eigen::Isometry3d& step, const Conditioning& cond, double weak_ratio);
+Eigen::Isometry3d without_weak_directions(const Eigen::Isometry3d& step, const Conditioning& cond);
 
 // register_icp's checks of its inputs: options, points, normals, T_init, units.
 tl::expected<void, Error> validate_icp_inputs(const geom::PointCloud& cad_sample, const ScanSurface& scan,

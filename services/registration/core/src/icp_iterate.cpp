@@ -87,14 +87,11 @@ IcpIterations iterate_icp(const IcpSample& sample, const ScanSurface& scan, cons
     prev_rmse = rmse;
     tc = Clock::now();
     robust_weights(c, options);
-    // Frozen weak directions: the linear objectives solve in the strong eigen-directions only;
-    // the closed-form point-to-point step is projected onto them.
-    const bool linear = options.method != IcpMethod::point_to_point;
-    auto step = solve_step(c, options.method, options.threads,
-                           options.freeze_weak_directions && linear ? options.weak_direction_ratio : 0);
-    if (step && options.freeze_weak_directions && !linear) {
-      const Conditioning cond = conditioning_of(c, options.weak_direction_ratio);
-      if (!cond.weak.empty()) step = without_weak_directions(*step, cond, options.weak_direction_ratio);
+    // Frozen weak directions: each step projected onto the well-constrained directions.
+    auto step = solve_step(c, options.method, options.threads, options.weak_direction_ratio);
+    if (step && options.freeze_weak_directions) {
+      const Conditioning cond = conditioning_of(c, weak_thresholds(options));
+      if (!cond.weak.empty()) step = without_weak_directions(*step, cond);
     }
     timing.solve_ms += ms_since(tc);
     if (!step) {

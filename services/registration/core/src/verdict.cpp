@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace seampath::registration {
 
@@ -20,8 +21,16 @@ const char* to_string(ReasonCode code) {
   return "unknown";
 }
 
+std::string unseen_reason(const std::string& v) {
+  if (v == "occluded") return "occluded from the camera";
+  if (v == "shadowed") return "shadowed from the projector";
+  if (v == "out_of_range") return "outside the scanner's depth range";
+  if (v == "outside_view") return "outside the camera's image";
+  return {};
+}
+
 VerdictResult decide(double global_rmse_mm, std::span<const TranslatedControlPoint> points,
-                     const VerdictOptions& o) {
+                     const VerdictOptions& o, std::span<const std::string> visibility) {
   VerdictResult v;
   v.global_rmse_mm = global_rmse_mm;
   char buf[160];
@@ -44,7 +53,9 @@ VerdictResult decide(double global_rmse_mm, std::span<const TranslatedControlPoi
   for (std::size_t k = 0; k < points.size(); ++k) {
     const auto& p = points[k];
     if (p.missed) {
-      std::snprintf(buf, sizeof buf, "control point %zu: its approach line crosses no scanned surface", k);
+      std::string why = k < visibility.size() ? unseen_reason(visibility[k]) : std::string();
+      if (why.empty()) why = p.miss_reason.empty() ? "its approach line crosses no scanned surface" : p.miss_reason;
+      std::snprintf(buf, sizeof buf, "control point %zu missed: %s", k, why.c_str());
       add(ReasonCode::missed, k, 0, 0);
       continue;
     }

@@ -23,7 +23,12 @@ tl::expected<VerifyResult, Error> verify(const geom::PointCloud& cad_sample, con
   out.control_points = std::move(*moved);
   const bool registered = out.icp.stop != StopReason::no_overlap && out.residuals.used > 0;
   out.verdict = decide(registered ? out.residuals.stats.rmse_mm : std::numeric_limits<double>::quiet_NaN(),
-                       out.control_points, options.verdict);
+                       out.control_points, options.verdict, options.control_point_visibility);
+  for (const WeakDirection& w : out.icp.conditioning.weak)
+    out.verdict.notes.push_back({"unconstrained", "the scan does not fix the " + w.description +
+                                                      (options.icp.freeze_weak_directions
+                                                           ? ": the part keeps its nominal placement there"
+                                                           : "")});
   out.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

@@ -107,6 +107,13 @@ std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration&
         }
         ce.seg = best;
       }
+      // A stripe that runs out of the working depth range (or across most of it) would leave its
+      // segment no index at all: it goes on as a new segment, decoded where its own rows allow.
+      const auto [cand_lo, cand_hi] = candidate_indices(c, ce.row - c.v0);
+      if (ce.seg >= 0) {
+        const Segment& s = segs[std::size_t(ce.seg)];
+        if (std::max(s.lo, cand_lo) > std::min(s.hi, cand_hi)) ce.seg = -1, kink_from = -1;
+      }
       if (ce.seg < 0) {
         ce.seg = static_cast<int>(segs.size());
         segs.push_back({0, c.n_min, c.n_max, 0, false, col, col});
@@ -119,13 +126,8 @@ std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration&
       }
       s.last_col = col, s.last_row = ce.row, ++s.count;
       s.row_min = std::min(s.row_min, ce.row), s.row_max = std::max(s.row_max, ce.row);
+      s.lo = std::max(s.lo, cand_lo), s.hi = std::min(s.hi, cand_hi);  // the candidate sets' intersection
     }
-  }
-  // Both ends of candidate_indices(v) fall as v grows, so the intersection of the candidate sets
-  // of a segment's centres is fixed by its top-most and bottom-most centre.
-  for (Segment& s : segs) {
-    s.lo = std::max(s.lo, candidate_indices(c, s.row_min - c.v0).first);
-    s.hi = std::min(s.hi, candidate_indices(c, s.row_max - c.v0).second);
   }
   return segs;
 }

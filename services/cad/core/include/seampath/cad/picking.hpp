@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "seampath/cloud/line_probe.hpp"
 #include "seampath/raycast/ray_scene.hpp"
 #include "seampath/geometry/types.hpp"
 
@@ -38,6 +39,14 @@ inline constexpr double kDefaultClearanceMm = 10.0;
 // clearance that is not a positive finite number.
 std::vector<Pick> pick(const raycast::RayScene& scene, const geom::TriangleMesh& mesh, std::span<const raycast::Ray> rays,
                        unsigned threads = 0, double clearance_mm = kDefaultClearanceMm);
+
+// Picking on a scan (online mode): p2 where the ray meets the surface fitted to the scan's points
+// (cloud::PointProbe over the scanned mesh's vertices; a seam's corner where the ray passes one),
+// so that a pick lands where meshing left no triangles, as at a fillet's corner between stripes.
+// p1 as pick()'s, from `bounds` (the scan's box) grown by the clearance. normal: the fitted
+// plane's (a seam: the planes' bisector), facing the ray's origin; triangle, u, v: 0.
+std::vector<Pick> pick_on_points(const cloud::PointProbe& probe, const geom::Aabb& bounds,
+                                 std::span<const raycast::Ray> rays, double clearance_mm = kDefaultClearanceMm);
 
 // An HMI click: pixel (u, v) of a pinhole camera (OpenCV convention: z forward, x right, y down;
 // pose = camera → base) unprojected to a ray from the camera centre.

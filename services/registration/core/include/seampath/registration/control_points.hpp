@@ -5,6 +5,7 @@
 // Control points are path::ControlPointFrames, as path::build_path produces them.
 #include <cstddef>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -20,10 +21,16 @@ namespace seampath::registration {
 struct ControlPointOptions {
   double search_mm = 20;  // largest |t| along u (beyond the correction cap, so that a large
                           // correction is measured and flagged rather than reported missed)
+  // The local surface fitted to the scan points around each line (ScanSurface::intersect_line);
+  // radius_mm 0: the scan's spacing.
+  cloud::LineProbeOptions probe{.radius_mm = 0};
 };
 
 struct TranslatedControlPoint {
   bool missed = true;          // no scan surface crossed within search_mm
+  std::string miss_reason;     // why, when missed
+  bool on_seam = false;        // moved to the corner line of two planes fitted to the scan
+  double lateral_mm = 0;       // on a seam: its distance from the registered approach line
   geom::Vec3 cad = geom::Vec3::Zero();         // p2 as given
   geom::Vec3 registered = geom::Vec3::Zero();  // T·p2
   geom::Vec3 translated = geom::Vec3::Zero();  // on the scan (= registered when missed)

@@ -43,9 +43,14 @@ struct IcpOptions {
   double relative_rmse_epsilon = 1e-6;
   std::size_t min_points = 10;         // fewer sample points → too_few_points
   double unit_ratio_limit = 100;       // extent ratio beyond which the units are suspect
-  double weak_direction_ratio = 0.05;  // conditioning: λ/λmax below this = weakly constrained
+  // Conditioning: a direction is weakly constrained where the scan's noise leaves an expected
+  // error above weak_direction_mm along it (a rotation: in mm of motion at the sample's length
+  // scale), or, if weak_direction_ratio > 0, where λ/λmax is below it (off by default: a
+  // ratio to the strongest direction would call a small feature that does fix a direction weak).
+  double weak_direction_mm = 0.25;
+  double weak_direction_ratio = 0;
   // Degeneracy-aware updates (after Zhang, Kaess & Singh 2016): each step moves only along the
-  // well-constrained directions (λ/λmax ≥ weak_direction_ratio; always so below 1e-3), so the
+  // well-constrained directions (not weak, as above; never below λ/λmax 1e-3), so the
   // pose keeps its initial value (the nominal placement) along the weak ones instead of drifting
   // with noise and borders. Off by default.
   bool freeze_weak_directions = false;
@@ -73,7 +78,10 @@ struct WeakDirection {
   bool translation = false;  // true: the part may slide along `axis`; false: rotate about it
   geom::Vec3 axis = geom::Vec3::Zero();  // unit, base frame; a rotation axis passes through `centre`
   double ratio = 0;          // λ / λmax
-  std::string description;   // "translation along [1.000, 0.000, 0.000]"
+  double expected_error_mm = 0;   // σ/√(Σw·λ): what the scan's noise leaves along it
+  double expected_error_deg = 0;  // the same for a rotation, in degrees
+  int index = 0;             // its column in Conditioning::eigenvectors
+  std::string description;   // "translation along [1.000, 0.000, 0.000] (expected error 3.2 mm …)"
 };
 
 struct Conditioning {
@@ -83,8 +91,10 @@ struct Conditioning {
   Eigen::Matrix<double, 6, 6> eigenvectors = Eigen::Matrix<double, 6, 6>::Zero();  // columns; [rot; trans]
   double ratio = 0;            // λmin / λmax
   double length_scale_mm = 0;  // L: RMS distance of the sample from its centroid
+  double noise_mm = 0;         // σ: the pairs' weighted RMS distance (at least 0.02 mm)
+  Eigen::Matrix<double, 6, 1> expected_error_mm = Eigen::Matrix<double, 6, 1>::Zero();  // per eigenvector
   geom::Vec3 centre = geom::Vec3::Zero();
-  std::vector<WeakDirection> weak;  // ratio < weak_direction_ratio, weakest first
+  std::vector<WeakDirection> weak;  // the weak ones (IcpOptions::weak_direction_mm), weakest first
 };
 
 struct IcpTiming {

@@ -10,10 +10,12 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 
 #include <tl/expected.hpp>
 
+#include "seampath/cloud/line_probe.hpp"
 #include "seampath/geometry/types.hpp"
 #include "seampath/registration/errors.hpp"
 
@@ -47,12 +49,15 @@ struct SurfaceMatch {
   std::size_t nearest = 0;
 };
 
-// A line hit for control points: point = origin + t·direction.
+// A line hit for control points: point = origin + t·direction, or a seam's point near the line.
 struct LineHit {
   bool hit = false;
   double t = 0;
   geom::Vec3 point = geom::Vec3::Zero();
   geom::Vec3 normal = geom::Vec3::Zero();
+  bool seam = false;        // on the corner line of two planes fitted to the scan points
+  double lateral_mm = 0;    // |point − its foot on the line| (seam only)
+  std::string miss;         // why there is no hit
 };
 
 class ScanSurface {
@@ -77,9 +82,13 @@ class ScanSurface {
   // keep it). Needs the scan's normals (a cloud with normals, or surfels); a mesh gets its
   // exact closest point and a cloud without normals closest(), whose plane is a PCA anyway.
   [[nodiscard]] SurfaceMatch closest_tangent(const geom::Vec3& p, double gate_mm) const;
-  // The nearest crossing of the line p + t·d (d unit, |t| ≤ search_mm, both directions) with the
-  // surface: the mesh's triangles, or the plane fitted to the scan points around the line.
-  [[nodiscard]] LineHit intersect_line(const geom::Vec3& p, const geom::Vec3& d, double search_mm) const;
+  // Where the line p + t·d (d unit, pointing into the part, |t| ≤ search_mm) meets the surface:
+  // the planes fitted to the scan points around the line (cloud::probe_line_growing: a seam's
+  // corner where it passes one), whether or not meshing left triangles there; a mesh's
+  // triangles (the nearest crossing either way) only where the points give nothing. probe's
+  // radius_mm 0: the scan's spacing (at least 1 mm).
+  [[nodiscard]] LineHit intersect_line(const geom::Vec3& p, const geom::Vec3& d, double search_mm,
+                                       cloud::LineProbeOptions probe = {.radius_mm = 0}) const;
 
   [[nodiscard]] const geom::PointCloud& cloud() const;   // scan points (mesh vertices) as given, mm
   [[nodiscard]] std::size_t surfel_count() const;        // 0: the points are used as they are

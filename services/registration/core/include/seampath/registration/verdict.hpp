@@ -38,14 +38,30 @@ struct VerdictReason {
   std::string message;
 };
 
+// What the operator should know without holding the weld back: a direction of the pose that the
+// scan does not fix (the part kept at its nominal placement there, e.g. along a straight seam
+// with no feature across it).
+struct VerdictNote {
+  std::string code;     // "unconstrained"
+  std::string message;
+};
+
 struct VerdictResult {
   Verdict verdict = Verdict::flagged;
+  std::vector<VerdictNote> notes;
   double global_rmse_mm = 0;
   double local_rmse_mm = 0;  // sqrt(mean deviation²) over the control points that were not missed
   std::vector<VerdictReason> reasons;  // empty iff proceed
 };
 
+// A missed point's message says why: visibility[k] (from the cad service's visible step:
+// "occluded", "shadowed", "out_of_range", "outside_view"; empty or "visible": unknown or seen),
+// else what the scan lacked there (TranslatedControlPoint::miss_reason).
 VerdictResult decide(double global_rmse_mm, std::span<const TranslatedControlPoint> points,
-                     const VerdictOptions& options = {});
+                     const VerdictOptions& options = {}, std::span<const std::string> visibility = {});
+
+// The message of a control point that the scanner could not see: "occluded from the camera", …;
+// empty for "visible" or an unknown state.
+std::string unseen_reason(const std::string& visibility);
 
 }  // namespace seampath::registration

@@ -2,6 +2,7 @@
 // Issue 5 steps 1–5 in one call, for POST /v1/verify and the orchestrator: ICP, global
 // residuals at the registered pose, control points moved onto the scan, local RMSE, verdict.
 #include <span>
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -19,6 +20,8 @@ struct VerifyOptions {
   double residual_gate_mm = 0;  // global RMSE gate; 0 = icp.max_correspondence_mm
   ControlPointOptions control_points;
   VerdictOptions verdict;
+  // One per control point, from the cad service's visible step (see decide()); may be empty.
+  std::vector<std::string> control_point_visibility;
 };
 
 struct VerifyResult {

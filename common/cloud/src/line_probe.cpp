@@ -1,0 +1,291 @@
+// Line against a surface fitted to scan points (see line_probe.hpp for the model and why).
+#include "seampath/cloud/line_probe.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include <Eigen/Eigenvalues>
+#include <nanoflann.hpp>
+
+namespace seampath::cloud {
+namespace {
+
+using geom::Vec3;
+
+constexpr int kMaxPlanes = 3;
+constexpr std::size_t kHypotheses = 48;  // plane hypotheses per extraction
+constexpr int kRefinements = 2;          // PCA refits on the inliers
+
+struct Plane {
+  Vec3 centre = Vec3::Zero(), normal = Vec3::UnitZ();
+  std::vector<std::uint32_t> inliers;  // into the local arrays
+};
+
+struct Local {
+  std::vector<Vec3> q, n;  // the points in the cylinder (and their normals, if any)
+};
+
+std::size_t count_inliers(const Local& s, const std::vector<std::uint32_t>& pool, const Vec3& c, const Vec3& n,
+                          double tol) {
+  std::size_t k = 0;
+  for (const std::uint32_t i : pool) k += std::abs(n.dot(s.q[i] - c)) <= tol;
+  return k;
+}
+
+// PCA of the pool points within tol of (c, n), repeated. The inliers must span an area, not a
+// line: one stripe alone leaves the plane's tilt about it unknown (its RMS spread across its
+// main axis must reach min_spread_mm).
+bool refine(const Local& s, const std::vector<std::uint32_t>& pool, double tol, double min_spread, Plane& pl) {
+  for (int round = 0; round <= kRefinements; ++round) {
+    pl.inliers.clear();
+    for (const std::uint32_t i : pool)
+      if (std::abs(pl.normal.dot(s.q[i] - pl.centre)) <= tol) pl.inliers.push_back(i);
+    if (pl.inliers.size() < 3) return false;
+    Vec3 mean = Vec3::Zero();
+    for (const std::uint32_t i : pl.inliers) mean += s.q[i];
+    mean /= static_cast<double>(pl.inliers.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const std::uint32_t i : pl.inliers) cov += (s.q[i] - mean) * (s.q[i] - mean).transpose();
+    cov /= static_cast<double>(pl.inliers.size());
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    if (!(eig.eigenvalues()(1) >= min_spread * min_spread)) return false;
+    if (round == kRefinements) break;
+    const Vec3 n = eig.eigenvectors().col(0);
+    pl.centre = mean;
+    pl.normal = n.normalized() * (n.dot(pl.normal) < 0 ? -1.0 : 1.0);
+  }
+  return true;
+}
+
+// Sequential RANSAC: the best-supported plane, its inliers removed, again.
+std::vector<Plane> fit_planes(const Local& s, const LineProbeOptions& o) {
+  std::vector<Plane> planes;
+  std::vector<std::uint32_t> pool(s.q.size());
+  for (std::uint32_t i = 0; i < pool.size(); ++i) pool[i] = i;
+  std::mt19937 rng(12345);  // deterministic: the same scan, the same answer
+  while (planes.size() < kMaxPlanes && pool.size() >= o.min_plane_points) {
+    Plane best;
+    std::size_t best_count = 0;
+    for (std::size_t h = 0; h < kHypotheses; ++h) {
+      Vec3 c, n;
+      if (!s.n.empty()) {  // a point and its normal
+        const std::uint32_t i = pool[(h * pool.size()) / kHypotheses];
+        c = s.q[i], n = s.n[i];
+      } else {  // three points
+        std::uniform_int_distribution<std::size_t> pick(0, pool.size() - 1);
+        const Vec3 &a = s.q[pool[pick(rng)]], &b = s.q[pool[pick(rng)]], &e = s.q[pool[pick(rng)]];
+        n = (b - a).cross(e - a);
+        c = a;
+      }
+      if (!(n.norm() > 1e-9)) continue;
+      n.normalize();
+      const std::size_t k = count_inliers(s, pool, c, n, o.plane_tolerance_mm);
+      if (k > best_count) best_count = k, best.centre = c, best.normal = n;
+    }
+    if (best_count < o.min_plane_points || !refine(s, pool, o.plane_tolerance_mm, o.min_spread_mm, best) ||
+        best.inliers.size() < o.min_plane_points)
+      break;
+    std::vector<std::uint32_t> rest;
+    std::size_t j = 0;
+    std::vector<std::uint32_t> sorted = best.inliers;  // inliers are in pool order already
+    for (const std::uint32_t i : pool) {
+      if (j < sorted.size() && sorted[j] == i) {
+        ++j;
+        continue;
+      }
+      rest.push_back(i);
+    }
+    pool = std::move(rest);
+    planes.push_back(std::move(best));
+  }
+  return planes;
+}
+
+struct Crossing {
+  bool ok = false;
+  double t = 0;
+};
+
+// The line's crossing with a plane, if not grazing, within the search and near its inliers
+// (the plane is only known where its points are).
+Crossing cross(const Local& s, const Plane& pl, const Vec3& p, const Vec3& d, double search, double support,
+               double min_cosine) {
+  const double cosine = pl.normal.dot(d);
+  if (std::abs(cosine) < min_cosine) return {};
+  const double t = pl.normal.dot(pl.centre - p) / cosine;
+  if (std::abs(t) > search) return {};
+  const Vec3 x = p + t * d;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const std::uint32_t i : pl.inliers) nearest = std::min(nearest, (s.q[i] - x).squaredNorm());
+  if (nearest > support * support) return {};
+  return {true, t};
+}
+
+}  // namespace
+
+LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals, const Vec3& p, const Vec3& d,
+                     double search_mm, double radius_mm, const LineProbeOptions& o) {
+  LineProbe out;
+  out.radius_mm = radius_mm;
+  Local s;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3 r = points[i] - p;
+    const double along = r.dot(d);
+    if (std::abs(along) > search_mm + radius_mm || (r - along * d).squaredNorm() > radius_mm * radius_mm) continue;
+    s.q.push_back(points[i]);
+    if (normals.size() == points.size()) s.n.push_back(normals[i]);
+  }
+  out.points = s.q.size();
+  if (s.q.size() < o.min_plane_points) {
+    out.miss = "no scan points around the approach line";
+    return out;
+  }
+  std::vector<Plane> planes = fit_planes(s, o);
+  out.planes = static_cast<int>(planes.size());
+  if (planes.empty()) {
+    out.miss = "the scan points around the approach line fit no plane";
+    return out;
+  }
+  for (Plane& pl : planes)
+    if (pl.normal.dot(d) > 0) pl.normal = -pl.normal;  // facing the approach side
+
+  // The corner: the two best-supported planes, if they differ enough in direction.
+  const double kink_cos = std::cos(o.kink_deg * M_PI / 180);
+  int a = 0, b = -1;
+  for (int k = 1; k < static_cast<int>(planes.size()) && b < 0; ++k)
+    if (std::abs(planes[0].normal.dot(planes[static_cast<std::size_t>(k)].normal)) < kink_cos) b = k;
+  const Plane& A = planes[static_cast<std::size_t>(a)];
+  const Crossing ca = cross(s, A, p, d, search_mm, radius_mm, o.min_cosine);
+  if (b < 0) {
+    if (!ca.ok) {
+      out.miss = "the approach line does not cross the scanned surface near its points";
+      return out;
+    }
+    out.hit = true, out.t = ca.t, out.point = p + ca.t * d, out.normal = A.normal;
+    return out;
+  }
+  const Plane& B = planes[static_cast<std::size_t>(b)];
+  const Crossing cb = cross(s, B, p, d, search_mm, radius_mm, o.min_cosine);
+  // Concave (a fillet): each plane's points lie in front of the other plane.
+  const bool concave = A.normal.dot(B.centre - A.centre) + B.normal.dot(A.centre - B.centre) > 0;
+  Crossing c = ca.ok && cb.ok ? Crossing{true, concave ? std::min(ca.t, cb.t) : std::max(ca.t, cb.t)}
+                              : (ca.ok ? ca : cb);
+  // The corner line K = A ∩ B: its point nearest to the approach line.
+  const Vec3 k = A.normal.cross(B.normal).normalized();
+  const double dA = A.normal.dot(A.centre), dB = B.normal.dot(B.centre), nn = A.normal.dot(B.normal);
+  const double det = 1 - nn * nn;
+  const Vec3 k0 = ((dA - nn * dB) * A.normal + (dB - nn * dA) * B.normal) / det;  // on both planes
+  const Vec3 w = p - k0;
+  const double dk = d.dot(k), e1 = d.dot(w), e2 = k.dot(w), den = 1 - dk * dk;
+  if (den > 1e-6) {
+    const double t_line = (dk * e2 - e1) / den, t_seam = (e2 - dk * e1) / den;
+    const Vec3 on_seam = k0 + t_seam * k;
+    const double lateral = (on_seam - (p + t_line * d)).norm();
+    if (lateral <= o.seam_capture_mm && std::abs(t_line) <= search_mm) {
+      out.hit = true, out.seam = true, out.t = t_line, out.point = on_seam, out.lateral_mm = lateral;
+      out.normal = (A.normal + B.normal).normalized();
+      return out;
+    }
+  }
+  if (!c.ok) {
+    out.miss = "the approach line does not cross the scanned surface near its points";
+    return out;
+  }
+  const Plane& hitp = (ca.ok && c.t == ca.t) ? A : B;
+  out.hit = true, out.t = c.t, out.point = p + c.t * d, out.normal = hitp.normal;
+  return out;
+}
+
+namespace {
+struct Adaptor {
+  const std::vector<Vec3>* pts = nullptr;
+  [[nodiscard]] std::size_t kdtree_get_point_count() const { return pts->size(); }
+  [[nodiscard]] double kdtree_get_pt(std::size_t i, std::size_t dim) const {
+    return (*pts)[i][static_cast<Eigen::Index>(dim)];
+  }
+  template <class Box>
+  bool kdtree_get_bbox(Box& /*unused*/) const {
+    return false;
+  }
+};
+using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Adaptor>, Adaptor, 3, std::size_t>;
+}  // namespace
+
+struct PointProbe::Impl {
+  std::vector<Vec3> points, normals;
+  Adaptor adaptor;
+  std::unique_ptr<Tree> tree;
+};
+
+PointProbe::PointProbe(std::vector<Vec3> points, std::vector<Vec3> normals) : impl_(std::make_unique<Impl>()) {
+  impl_->points = std::move(points);
+  if (normals.size() == impl_->points.size()) impl_->normals = std::move(normals);
+  impl_->adaptor.pts = &impl_->points;
+  impl_->tree = std::make_unique<Tree>(3, impl_->adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  if (!impl_->points.empty()) impl_->tree->buildIndex();
+}
+PointProbe::~PointProbe() = default;
+PointProbe::PointProbe(PointProbe&&) noexcept = default;
+PointProbe& PointProbe::operator=(PointProbe&&) noexcept = default;
+std::size_t PointProbe::size() const { return impl_->points.size(); }
+
+LineProbe PointProbe::probe(const Vec3& p, const Vec3& d, double search_mm, const LineProbeOptions& o) const {
+  std::vector<std::pair<std::size_t, double>> found;
+  const PointsNear near = [&](const Vec3& c, double r, std::vector<std::size_t>& out) {
+    found.clear();
+    impl_->tree->radiusSearch(c.data(), r * r, found, nanoflann::SearchParams(32, 0, false));
+    for (const auto& f : found) out.push_back(f.first);
+  };
+  return probe_line_growing(impl_->points, impl_->normals, near, p, d, search_mm, o);
+}
+
+LineProbe PointProbe::probe_ray(const Vec3& o, const Vec3& d, double t0, double t1, const LineProbeOptions& opt) const {
+  LineProbe last;
+  last.miss = "no scan points along the ray";
+  const double step = std::max(opt.max_radius_mm, 1e-3);
+  std::vector<std::pair<std::size_t, double>> found;
+  for (double t = std::max(t0, 0.0); t <= t1; t += step) {
+    const Vec3 c = o + t * d;
+    found.clear();
+    impl_->tree->radiusSearch(c.data(), step * step, found, nanoflann::SearchParams(32, 0, false));
+    if (found.size() < opt.min_plane_points) continue;
+    LineProbe r = probe(c, d, 2 * step, opt);
+    if (r.hit && t + r.t >= 0) {
+      r.t += t;
+      return r;
+    }
+    last = r;
+  }
+  return last;
+}
+
+LineProbe probe_line_growing(std::span<const Vec3> points, std::span<const Vec3> normals, const PointsNear& near,
+                             const Vec3& p, const Vec3& d, double search_mm, const LineProbeOptions& o) {
+  LineProbe last;
+  last.miss = "no scan points around the approach line";
+  if (points.empty()) return last;
+  const bool with_normals = normals.size() == points.size();
+  std::vector<Vec3> q, n;
+  std::vector<std::size_t> idx;
+  for (double r = o.radius_mm; r <= o.max_radius_mm * (1 + 1e-9); r *= 2) {
+    // Balls of radius r·√2 every r along the line cover the cylinder of radius r.
+    idx.clear();
+    for (double t = -search_mm - r; t <= search_mm + r; t += r) near(p + t * d, r * std::sqrt(2.0), idx);
+    std::sort(idx.begin(), idx.end());
+    idx.erase(std::unique(idx.begin(), idx.end()), idx.end());
+    q.clear(), n.clear();
+    for (const std::size_t i : idx) {
+      q.push_back(points[i]);
+      if (with_normals) n.push_back(normals[i]);
+    }
+    last = probe_line(q, n, p, d, search_mm, r, o);
+    if (last.hit) return last;
+    if (r >= o.max_radius_mm) break;
+    if (r * 2 > o.max_radius_mm) r = o.max_radius_mm / 2;  // the last round at exactly the maximum
+  }
+  return last;
+}
+
+}  // namespace seampath::cloud
