@@ -1,11 +1,13 @@
 #pragma once
-// Private: the candidate triangles of a view, weighted by area, for area-uniform draws.
+// Private: the candidate triangles of one or more views (a triangle is a candidate if any view's
+// cull keeps it, so each counts once however many views see it), weighted by area, for
+// area-uniform draws over the union.
 // No per-triangle table: only each tile's total is kept, and the triangles of a tile are
 // re-weighed when draws land in it (visible_surface.cpp groups a batch's draws by tile). On a
 // 1M-triangle mesh a 12 MB table cost more in first-touch page faults than a re-weighing pass.
 #include <cstddef>
 #include <cstdint>
-#include <optional>
+#include <span>
 #include <vector>
 
 #include "visible_view.hpp"
@@ -16,8 +18,8 @@ class AreaSampler {
  public:
   static constexpr std::size_t kTile = 1024;  // triangles per tile
 
-  AreaSampler(const geom::TriangleMesh& mesh, const ViewGeometry& view, const std::optional<geom::Vec3>& second,
-              unsigned threads);
+  // `views` must outlive the sampler.
+  AreaSampler(const geom::TriangleMesh& mesh, std::span<const ResolvedView> views, unsigned threads);
 
   [[nodiscard]] double total() const { return tile_end_.empty() ? 0 : tile_end_.back(); }
   [[nodiscard]] std::size_t tiles() const { return tile_end_.size(); }
@@ -29,15 +31,25 @@ class AreaSampler {
   std::size_t tile_cumulative(std::size_t tile, double* cum) const;
   // The triangle of the tile whose interval holds `local` = x − tile_start (never a zero-weight one).
   [[nodiscard]] std::uint32_t pick(std::size_t tile, const double* cum, std::size_t count, double local) const;
+  // View k's cull keeps triangle t (the tests of weight() for that view alone): only such views
+  // can see a point of it.
+  [[nodiscard]] bool keeps(std::size_t k, std::size_t t) const;
 
  private:
   // Area if the triangle can hold a visible point, else 0 (see the .cpp).
   [[nodiscard]] double weight(std::size_t t) const;
+  // The triangle's three corners share an outcode bit of view k: wholly outside one frustum plane.
+  [[nodiscard]] bool outside(std::size_t k, std::size_t i0, std::size_t i1, std::size_t i2) const {
+    const auto& o = outcode_[k];
+    return !o.empty() && (o[i0] & o[i1] & o[i2]);
+  }
+
+  // The triangle (corner a, cross = 2·area·normal) faces view k's centre and second centre.
+  [[nodiscard]] bool faces(std::size_t k, const geom::Vec3& a, const geom::Vec3& cross) const;
 
   const geom::TriangleMesh& mesh_;
-  const ViewGeometry& view_;
-  std::optional<geom::Vec3> second_;
-  std::vector<std::uint8_t> outcode_;  // per vertex, perspective only
+  std::span<const ResolvedView> views_;
+  std::vector<std::vector<std::uint8_t>> outcode_;  // per view, per vertex; empty for orthographic
   std::vector<double> tile_end_;       // cumulative weight at the end of each tile
 };
 

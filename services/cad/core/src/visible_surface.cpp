@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
+#include <span>
 #include <stdexcept>
 
 #include "visible_area.hpp"
@@ -58,9 +60,10 @@ bool sees(const raycast::RayScene& scene, const ViewGeometry& view, const Vec3& 
   return gap < len && !scene.occluded(raycast::Ray{from, d}, 0, 1 - gap / len);
 }
 
-// Facing every centre is already guaranteed by the candidate cull (AreaSampler::weight).
-bool visible(const raycast::RayScene& scene, const ViewGeometry& view, const std::optional<Vec3>& second, const Vec3& p,
-             const Vec3& n) {
+// Seen by one view: its centre and, where given, its second centre. Facing them and the frustum
+// sides are settled by the cull (AreaSampler::keeps) before this is asked.
+bool seen_by(const raycast::RayScene& scene, const detail::ResolvedView& rv, const Vec3& p, const Vec3& n) {
+  const ViewGeometry& view = rv.geometry;
   if (view.perspective) {
     if (!detail::in_view(view, p) || !sees(scene, view, view.origin, p, n)) return false;
   } else {  // backwards from the point, against the viewing direction, out of the box
@@ -68,14 +71,24 @@ bool visible(const raycast::RayScene& scene, const ViewGeometry& view, const std
     const double gap = kRelativeGap * view.diagonal_mm + kFloatGap * view.float_scale_mm / std::max(std::abs(n.dot(back)), kMinCos);
     if (scene.occluded(raycast::Ray{p, back}, gap, std::numeric_limits<double>::infinity())) return false;
   }
-  return !second || sees(scene, view, *second, p, n);
+  return !rv.second || sees(scene, view, *rv.second, p, n);
+}
+
+// Visible if any view whose cull keeps its triangle sees it (the union). Each candidate is drawn
+// and tested once, so where views overlap a point still counts once.
+bool visible(const AreaSampler& sampler, const raycast::RayScene& scene, std::span<const detail::ResolvedView> views,
+             std::uint32_t triangle, const Vec3& p, const Vec3& n) {
+  if (views.size() == 1) return seen_by(scene, views[0], p, n);  // a candidate: the one view keeps it
+  for (std::size_t k = 0; k < views.size(); ++k)
+    if (sampler.keeps(k, triangle) && seen_by(scene, views[k], p, n)) return true;
+  return false;
 }
 
 // Turns a batch of draws into tested candidates: draws are grouped by tile (counting sort), each
 // tile with draws is re-weighed once, and its draws are resolved and ray-tested in parallel.
 // The result depends only on the draws, never on the thread count.
-void resolve(const AreaSampler& sampler, const raycast::RayScene& scene, const geom::TriangleMesh& mesh, const ViewGeometry& view,
-             const std::optional<Vec3>& second, unsigned threads, const std::vector<Draw>& draws,
+void resolve(const AreaSampler& sampler, const raycast::RayScene& scene, const geom::TriangleMesh& mesh,
+             std::span<const detail::ResolvedView> views, unsigned threads, const std::vector<Draw>& draws,
              std::vector<Candidate>& out) {
   std::vector<std::uint32_t> tile(draws.size()), start(sampler.tiles() + 1, 0), order(draws.size());
   for (std::size_t i = 0; i < draws.size(); ++i) ++start[(tile[i] = static_cast<std::uint32_t>(sampler.tile_of(draws[i].x))) + 1];
@@ -96,7 +109,7 @@ void resolve(const AreaSampler& sampler, const raycast::RayScene& scene, const g
         Vec3 a, b, e;
         const Vec3 n = unit_normal(mesh, c.triangle, &a, &b, &e);
         c.p = (1 - d.sqrt_r1) * a + d.sqrt_r1 * (1 - d.r2) * b + d.sqrt_r1 * d.r2 * e;  // uniform (sqrt trick)
-        c.visible = visible(scene, view, second, c.p, n);
+        c.visible = visible(sampler, scene, views, c.triangle, c.p, n);
       }
     }
   });
@@ -113,16 +126,14 @@ tl::expected<VisibleSurface, VisibilityError> sample_visible_surface(const rayca
                                                                       const VisibilityOptions& options) {
   if (scene.triangle_count() != mesh.triangles.size())  // a caller's bug, not a request's
     throw std::invalid_argument("sample_visible_surface: the scene was not built from this mesh");
-  const auto view = detail::resolve_view(options, scene.bounds());  // = mesh.bbox(), computed once
-  if (!view) return tl::unexpected(view.error());
+  const auto views = detail::resolve_views(options, scene.bounds());  // = mesh.bbox(), computed once
+  if (!views) return tl::unexpected(views.error());
   if (!(options.density_per_mm2 >= 0) || !std::isfinite(options.density_per_mm2))
     return fail(VisibilityErrorCode::invalid_options, "density_per_mm2 must be finite and >= 0");
-  if (options.second_centre && !options.second_centre->allFinite())
-    return fail(VisibilityErrorCode::invalid_options, "second_centre must be finite");
 
-  const AreaSampler sampler(mesh, *view, options.second_centre, options.threads);
+  const AreaSampler sampler(mesh, *views, options.threads);
   const double area = sampler.total();
-  if (!(area > 0)) return fail(VisibilityErrorCode::nothing_visible, "no triangle faces the view inside its frustum");
+  if (!(area > 0)) return fail(VisibilityErrorCode::nothing_visible, "no triangle faces a view inside its frustum");
 
   // The count's upper bound (every candidate visible); the real target follows the acceptance rate.
   // Counts are computed in double and clamped below 2^60, so no conversion can overflow.
@@ -141,7 +152,7 @@ tl::expected<VisibleSurface, VisibilityError> sample_visible_surface(const rayca
       d.sqrt_r1 = std::sqrt(uniform01(rng));
       d.r2 = uniform01(rng);
     }
-    resolve(sampler, scene, mesh, *view, options.second_centre, options.threads, draws, batch);
+    resolve(sampler, scene, mesh, *views, options.threads, draws, batch);
     for (const auto& c : batch)
       if (c.visible) kept.push_back(c);
     drawn += draws.size();
@@ -156,7 +167,7 @@ tl::expected<VisibleSurface, VisibilityError> sample_visible_surface(const rayca
   if (kept.empty()) return fail(VisibilityErrorCode::nothing_visible, "no sampled point is visible from the view");
 
   VisibleSurface out;
-  if (options.want_depth_image) out.depth = detail::render_depth(scene, mesh, *view, options.threads);
+  if (options.want_depth_image) out.depth = detail::render_depth(scene, mesh, views->front().geometry, options.threads);
   out.visible_area_mm2 = area * static_cast<double>(kept.size()) / static_cast<double>(drawn);
   kept.resize(std::min(kept.size(), target));  // candidates are i.i.d.: the first `target` are unbiased
   out.samples.points.reserve(kept.size());

@@ -78,18 +78,38 @@ tl::expected<ViewGeometry, VisibilityError> orthographic(const OrthographicView&
 
 }  // namespace
 
-tl::expected<ViewGeometry, VisibilityError> resolve_view(const VisibilityOptions& options, const geom::Aabb& box) {
-  if (const auto* p = std::get_if<PerspectiveView>(&options.view)) return perspective(*p, box);
-  return orthographic(std::get<OrthographicView>(options.view), box);
+tl::expected<ViewGeometry, VisibilityError> resolve_view(const View& view, const geom::Aabb& box) {
+  if (const auto* p = std::get_if<PerspectiveView>(&view)) return perspective(*p, box);
+  return orthographic(std::get<OrthographicView>(view), box);
+}
+
+tl::expected<std::vector<ResolvedView>, VisibilityError> resolve_views(const VisibilityOptions& options,
+                                                                      const geom::Aabb& box) {
+  std::vector<ResolvedView> out;
+  out.reserve(1 + options.more_views.size());
+  for (std::size_t k = 0; k <= options.more_views.size(); ++k) {
+    const View& view = k ? options.more_views[k - 1].view : options.view;
+    const auto& second = k ? options.more_views[k - 1].second_centre : options.second_centre;
+    auto geometry = resolve_view(view, box);
+    if (!geometry) {
+      geometry.error().view = k;
+      return tl::unexpected(geometry.error());
+    }
+    if (second && !second->allFinite())
+      return tl::unexpected(VisibilityError{VisibilityErrorCode::invalid_options, "second_centre must be finite", k});
+    out.push_back({*geometry, second});
+  }
+  return out;
 }
 
 // Pixel centres sit at integer coordinates (OpenCV), so the image spans [−0.5, size − 0.5].
-bool in_view(const ViewGeometry& view, const geom::Vec3& p) {
-  if (!view.perspective) return true;
+Placement placement(const ViewGeometry& view, const geom::Vec3& p) {
+  if (!view.perspective) return Placement::inside;
   const Vec3 pc = view.R_base_cam.transpose() * (p - view.origin);
-  if (!(pc.z() >= view.near_mm && pc.z() <= view.far_mm) || pc.z() <= 0) return false;
+  if (!(pc.z() > 0)) return Placement::outside_image;
   const double u = view.fx * pc.x() / pc.z() + view.cx, v = view.fy * pc.y() / pc.z() + view.cy;
-  return u >= -0.5 && u <= view.width - 0.5 && v >= -0.5 && v <= view.height - 0.5;
+  if (!(u >= -0.5 && u <= view.width - 0.5 && v >= -0.5 && v <= view.height - 0.5)) return Placement::outside_image;
+  return pc.z() >= view.near_mm && pc.z() <= view.far_mm ? Placement::inside : Placement::outside_range;
 }
 
 // The side planes pass through the centre: u ≥ −0.5 ⇔ fx·x + (cx + 0.5)·z ≥ 0 for z > 0, etc.

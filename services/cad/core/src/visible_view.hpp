@@ -3,6 +3,8 @@
 // the candidate cull (visible_area.cpp), the depth pass (visible_depth.cpp) and the per-sample
 // test (visible_surface.cpp).
 #include <cstdint>
+#include <optional>
+#include <vector>
 
 #include <tl/expected.hpp>
 
@@ -29,11 +31,25 @@ struct ViewGeometry {
   [[nodiscard]] geom::Vec3 direction() const { return R_base_cam.col(2); }
 };
 
-// Validates the view (invalid_view) and fits an orthographic image plane to the box.
-tl::expected<ViewGeometry, VisibilityError> resolve_view(const VisibilityOptions& options, const geom::Aabb& box);
+// A view resolved, with the second centre that must also see a point for the view to count.
+struct ResolvedView {
+  ViewGeometry geometry;
+  std::optional<geom::Vec3> second;
+};
 
+// Validates the view (invalid_view) and fits an orthographic image plane to the box.
+tl::expected<ViewGeometry, VisibilityError> resolve_view(const View& view, const geom::Aabb& box);
+// Every view of the options, `view` first and then more_views in order, each validated
+// (invalid_view; a non-finite second centre is invalid_options), the error naming its view.
+tl::expected<std::vector<ResolvedView>, VisibilityError> resolve_views(const VisibilityOptions& options,
+                                                                      const geom::Aabb& box);
+
+// Where p lies for a view: outside the image (or not in front of the centre), in the image but
+// outside the depth range [near, far], or inside both (orthographic: always inside).
+enum class Placement { outside_image, outside_range, inside };
+Placement placement(const ViewGeometry& view, const geom::Vec3& p);
 // True when p lies inside the frustum and depth range (always true for orthographic).
-bool in_view(const ViewGeometry& view, const geom::Vec3& p);
+inline bool in_view(const ViewGeometry& view, const geom::Vec3& p) { return placement(view, p) == Placement::inside; }
 // One bit per frustum plane (near, far, 4 sides) that p lies outside of; 0 for orthographic.
 std::uint8_t frustum_outcode(const ViewGeometry& view, const geom::Vec3& p);
 

@@ -19,6 +19,10 @@
 // accepted / drawn, refined after each batch; at most 50× the count's upper bound are drawn.
 // Deterministic for a seed whatever `threads` is: candidates are drawn in order on one thread,
 // only the ray tests run in parallel.
+// Several views (issue 15: scans from several poses): the surface is the union of what they see.
+// A triangle is a candidate if any view's cull keeps it, and a candidate point is kept if any view
+// (its centre and, where given, its second centre) sees it. Each point of the union is drawn
+// once, so where views overlap the density is not doubled, and the area estimate is the union's.
 #include <cstdint>
 #include <string>
 #include <tl/expected.hpp>
@@ -43,10 +47,21 @@ struct OrthographicView {
   int width = 1024, height = 1024;  // the buffer covers the mesh's bounding box seen along direction
 };
 
+using View = std::variant<PerspectiveView, OrthographicView>;
+
+// A further view and the second centre that must also see a point for this view to count.
+struct ViewPair {
+  View view;
+  std::optional<geom::Vec3> second_centre;
+};
+
 struct VisibilityOptions {
-  std::variant<PerspectiveView, OrthographicView> view;
+  View view;
   // A second centre that must also see each point (a structured-light projector).
   std::optional<geom::Vec3> second_centre;
+  // More views, each with its own second centre: a point is visible if any view sees it. The
+  // depth image stays `view`'s.
+  std::vector<ViewPair> more_views;
   double density_per_mm2 = 0;      // samples per mm² of visible area (0: use max_points)
   std::size_t max_points = 20000;  // upper bound on the number of samples
   std::uint64_t seed = 1;
@@ -79,11 +94,16 @@ struct VisibleSurface {
 // invalid_view: fx/fy/width/height ≤ 0, near < 0 or near ≥ far (far may be +inf), a zero pose
 // quaternion, a zero direction, anything else non-finite; invalid_options: density < 0 or NaN, a
 // non-finite second centre; nothing_visible: no candidate triangle, or none of the candidates
-// drawn was visible.
-enum class VisibilityErrorCode { invalid_view, invalid_options, nothing_visible };
+// drawn was visible; invalid_point (point_visibility.hpp): a non-finite point, or an approach
+// point equal to its weld point.
+enum class VisibilityErrorCode { invalid_view, invalid_options, nothing_visible, invalid_point };
 struct VisibilityError {
   VisibilityErrorCode code;
   std::string message;
+  // Which view an invalid_view or a second centre's invalid_options is about: 0 = `view`,
+  // k = more_views[k − 1]; which point an invalid_point is about.
+  std::size_t view = 0;
+  std::size_t point = 0;
 };
 
 // `scene` must be built from `mesh` (whose indices RayScene has therefore checked); a scene with
