@@ -276,6 +276,96 @@ TEST_F(CadContract, VisibleSurfaceSeenFromAboveIsTheTopFace) {
   EXPECT_EQ(png->bytes.substr(1, 3), "PNG");
 }
 
+// A camera looking straight down (camera x → +x, y → −y) or up (x → +x, y → +y) from `eye`:
+// f = 100 px, 101² px, so ±20.2 mm at depth 40.
+nlohmann::json camera(std::array<double, 3> eye, bool down) {
+  const nlohmann::json q = down ? nlohmann::json{0, 1, 0, 0} : nlohmann::json{1, 0, 0, 0};  // 180° about x, or none
+  return {{"perspective", {{"pose", {{"position", eye}, {"quaternion", q}}}, {"fx", 100}, {"fy", 100}, {"cx", 50}, {"cy", 50},
+                           {"width", 101}, {"height", 101}}}};
+}
+
+TEST_F(CadContract, VisibleSurfaceOfSeveralViewsIsTheirUnionWithEachPointsState) {
+  // The cube [0, 10]³ seen from (5, 5, 50) above (depth range 30–48 mm, a projector at
+  // (30, 5, 50)) and from (5, 5, −40) below: the top and the bottom, 100 mm² each, every candidate
+  // visible, so the area is exact. Probes 0.5 mm off the weld points towards their approach:
+  //   0 (5, 5, 10.5) above the top: seen from above;
+  //   1 (5, 5, −0.5) under the bottom: depth 50.5 from above (> 48), seen from below;
+  //   2 (−0.5, 5, 5) beside the face x = 0: the line from either camera crosses that face (at
+  //     z = 9.09 from above, z = 0.91 from below), so it is occluded.
+  const std::string id = load(kCube);
+  nlohmann::json above = camera({5, 5, 50}, true);
+  above["perspective"]["near_mm"] = 30;
+  above["perspective"]["far_mm"] = 48;
+  const nlohmann::json points = {{{"weld", {5, 5, 10}}, {"approach", {5, 5, 20}}},
+                                 {{"weld", {5, 5, 0}}, {"approach", {5, 5, -10}}},
+                                 {{"weld", {0, 5, 5}}, {"approach", {-10, 5, 5}}}};
+  nlohmann::json body = {{"view", above}, {"second_centre", {30, 5, 50}},
+                         {"more_views", {{{"view", camera({5, 5, -40}, false)}}}},
+                         {"points", points}, {"max_points", 2000}, {"seed", 3}};
+  auto r = post("/v1/meshes/" + id + "/visible", body.dump());
+  ASSERT_EQ(r.status, 200u) << r.body;
+  EXPECT_TRUE(matches_schema(r.body, "cad-visible-response.schema.json"));
+  auto out = nlohmann::json::parse(r.body);
+  EXPECT_NEAR(out["visible_area_mm2"].get<double>(), 200, 1e-9);
+  EXPECT_EQ(out["count"], 2000);
+  EXPECT_EQ(out["point_visibility"], nlohmann::json({"visible", "visible", "occluded"}));
+  auto store = artifacts::open_artifacts_dir(dir_);
+  ASSERT_TRUE(store);
+  auto ply = (*store)->get(*artifacts::ArtifactId::parse(out["cloud"].get<std::string>()));
+  ASSERT_TRUE(ply);
+  const std::size_t header = ply->bytes.find("end_header\n");
+  ASSERT_EQ(ply->bytes.size() - header - 11, 2000u * 6 * sizeof(float));
+  int bottom = 0;
+  for (std::size_t i = 0; i < 2000; ++i) {
+    float v[6];
+    std::memcpy(v, ply->bytes.data() + header + 11 + i * sizeof v, sizeof v);
+    ASSERT_TRUE(std::abs(v[2] - 10) < 1e-4 || std::abs(v[2]) < 1e-4) << v[2];  // the top or the bottom
+    bottom += std::abs(v[2]) < 1e-4;
+  }
+  EXPECT_NEAR(bottom, 1000, 5 * std::sqrt(2000 * 0.25));  // half each: Binomial(2000, 1/2)
+
+  // The first view alone: the top only; the point under the bottom is out of its depth range.
+  body.erase("more_views");
+  r = post("/v1/meshes/" + id + "/visible", body.dump());
+  ASSERT_EQ(r.status, 200u) << r.body;
+  out = nlohmann::json::parse(r.body);
+  EXPECT_NEAR(out["visible_area_mm2"].get<double>(), 100, 1e-9);
+  EXPECT_EQ(out["point_visibility"], nlohmann::json({"visible", "out_of_range", "occluded"}));
+  body.erase("points");
+  out = nlohmann::json::parse(post("/v1/meshes/" + id + "/visible", body.dump()).body);
+  EXPECT_FALSE(out.contains("point_visibility"));  // only when asked
+}
+
+TEST_F(CadContract, VisibleRequestErrorsPointAtTheirMember) {
+  const std::string id = load(kCube);
+  auto pointer_of = [&](const nlohmann::json& body) {
+    auto r = post("/v1/meshes/" + id + "/visible", body.dump());
+    EXPECT_TRUE(is_problem(r, 422)) << r.status << " " << r.body;
+    const auto j = nlohmann::json::parse(r.body, nullptr, false);
+    return j.contains("errors") ? j["errors"][0].value("pointer", std::string("?")) : std::string("none");
+  };
+  const nlohmann::json top = {{"orthographic", {{"direction", {0, 0, -1}}}}};
+  nlohmann::json no_size = camera({5, 5, 50}, true);
+  no_size["perspective"].erase("width");
+  EXPECT_EQ(pointer_of({{"view", top}, {"more_views", {{{"view", top}}, {{"view", no_size}}}}}), "/more_views/1/view/perspective");
+  nlohmann::json inverted = camera({5, 5, 50}, true);
+  inverted["perspective"]["near_mm"] = 60, inverted["perspective"]["far_mm"] = 50;
+  EXPECT_EQ(pointer_of({{"view", top}, {"more_views", {{{"view", inverted}}}}}), "/more_views/0/view/perspective/far_mm");
+  EXPECT_EQ(pointer_of({{"view", top}, {"points", {{{"weld", {5, 5, 10}}, {"approach", {5, 5, 20}}},
+                                                   {{"weld", {5, 5, 10}}, {"approach", {5, 5, 10}}}}}}),
+            "/points/1/approach");
+  // Limits: 16 more views, 10,000 points (the schema's maxItems).
+  nlohmann::json seventeen = nlohmann::json::array();
+  for (int k = 0; k < 17; ++k) seventeen.push_back({{"view", top}});
+  EXPECT_EQ(pointer_of({{"view", top}, {"more_views", seventeen}}), "/more_views");
+  nlohmann::json sixteen = seventeen;
+  sixteen.erase(sixteen.begin());
+  EXPECT_EQ(post("/v1/meshes/" + id + "/visible", nlohmann::json{{"view", top}, {"more_views", sixteen}, {"max_points", 10}}.dump()).status, 200u);
+  nlohmann::json many = nlohmann::json::array();
+  for (int k = 0; k < 10001; ++k) many.push_back({{"weld", {5, 5, 10}}, {"approach", {5, 5, 20}}});
+  EXPECT_EQ(pointer_of({{"view", top}, {"points", many}}), "/points");
+}
+
 TEST_F(CadContract, BadMeshesAndUnknownIdsAreProblems) {
   EXPECT_TRUE(is_problem(post("/v1/meshes", "", "model/stl"), 400));
   EXPECT_TRUE(is_problem(post("/v1/meshes", "solid x\n facet normal 0 0 0\n  outer loop\n   vertex 0 0", "model/stl"), 422));

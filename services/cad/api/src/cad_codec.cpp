@@ -87,15 +87,13 @@ tl::expected<std::vector<raycast::Ray>, http::Response> decode_rays(const nlohma
   return out;
 }
 
-tl::expected<cad::VisibilityOptions, http::Response> decode_visibility(const nlohmann::json& body) {
-  cad::VisibilityOptions options;
-  const auto& view = body.at("view");
+tl::expected<cad::View, http::Response> decode_view(const nlohmann::json& view, const std::string& base) {
   if (view.contains("perspective")) {
     const auto& p = view["perspective"];
-    auto camera = decode_camera(p, "/view/perspective");
+    auto camera = decode_camera(p, base + "/perspective");
     if (!camera) return tl::make_unexpected(camera.error());
     if (!p.contains("width") || !p.contains("height")) {
-      return tl::make_unexpected(field_problem("/view/perspective", "a perspective view needs width and height"));
+      return tl::make_unexpected(field_problem(base + "/perspective", "a perspective view needs width and height"));
     }
     cad::PerspectiveView v;
     v.pose = camera->pose;
@@ -104,30 +102,67 @@ tl::expected<cad::VisibilityOptions, http::Response> decode_visibility(const nlo
     v.height = p["height"].get<int>();
     v.near_mm = p.value("near_mm", v.near_mm);
     v.far_mm = p.value("far_mm", v.far_mm);
-    options.view = v;
-  } else {
-    const auto& o = view.at("orthographic");
-    auto direction = geom::decode_point(o.at("direction"), "/view/orthographic/direction");
-    if (!direction) return tl::make_unexpected(codec_problem(direction.error()));
-    if (!(direction->norm() > 1e-12)) {
-      return tl::make_unexpected(field_problem("/view/orthographic/direction", "the view direction has zero length"));
-    }
-    cad::OrthographicView v;
-    v.direction = direction->normalized();
-    v.width = o.value("width", v.width);
-    v.height = o.value("height", v.height);
-    options.view = v;
+    if (!(v.near_mm < v.far_mm)) return tl::make_unexpected(field_problem(base + "/perspective/far_mm", "far_mm must exceed near_mm"));
+    return v;
   }
+  const auto& o = view.at("orthographic");
+  auto direction = geom::decode_point(o.at("direction"), base + "/orthographic/direction");
+  if (!direction) return tl::make_unexpected(codec_problem(direction.error()));
+  if (!(direction->norm() > 1e-12)) {
+    return tl::make_unexpected(field_problem(base + "/orthographic/direction", "the view direction has zero length"));
+  }
+  cad::OrthographicView v;
+  v.direction = direction->normalized();
+  v.width = o.value("width", v.width);
+  v.height = o.value("height", v.height);
+  return v;
+}
+
+tl::expected<cad::VisibilityOptions, http::Response> decode_visibility(const nlohmann::json& body) {
+  cad::VisibilityOptions options;
+  auto view = decode_view(body.at("view"), "/view");
+  if (!view) return tl::make_unexpected(view.error());
+  options.view = *view;
   if (body.contains("second_centre")) {
     auto centre = geom::decode_point(body["second_centre"], "/second_centre");
     if (!centre) return tl::make_unexpected(codec_problem(centre.error()));
     options.second_centre = *centre;
+  }
+  const auto more = body.value("more_views", nlohmann::json::array());  // schema: at most 16
+  for (std::size_t i = 0; i < more.size(); ++i) {
+    const std::string at = "/more_views/" + std::to_string(i);
+    auto v = decode_view(more[i].at("view"), at + "/view");
+    if (!v) return tl::make_unexpected(v.error());
+    std::optional<geom::Vec3> second;
+    if (more[i].contains("second_centre")) {
+      auto centre = geom::decode_point(more[i]["second_centre"], at + "/second_centre");
+      if (!centre) return tl::make_unexpected(codec_problem(centre.error()));
+      second = *centre;
+    }
+    options.more_views.emplace_back().view = *v;
+    options.more_views.back().second_centre = second;
   }
   options.density_per_mm2 = body.value("density_per_mm2", options.density_per_mm2);
   options.max_points = body.value("max_points", options.max_points);
   options.seed = body.value("seed", options.seed);
   options.want_depth_image = body.value("depth_image", false);
   return options;
+}
+
+tl::expected<std::vector<cad::ControlPointSight>, http::Response> decode_sights(const nlohmann::json& points,
+                                                                               const std::string& base) {
+  std::vector<cad::ControlPointSight> out;
+  out.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::string at = base + "/" + std::to_string(i);
+    auto weld = geom::decode_point(points[i].at("weld"), at + "/weld");
+    if (!weld) return tl::make_unexpected(codec_problem(weld.error()));
+    auto approach = geom::decode_point(points[i].at("approach"), at + "/approach");
+    if (!approach) return tl::make_unexpected(codec_problem(approach.error()));
+    if (*approach == *weld) return tl::make_unexpected(field_problem(at + "/approach", "the approach point equals the weld point"));
+    out.push_back({*weld, *approach});
+  }
+  return out;
 }
 
 std::string encode_picks(const std::vector<cad::Pick>& picks) {

@@ -30,8 +30,10 @@ http::Response problem_for(const path::PathError& e, std::string_view list) {
 
 http::Response problem_for(const cad::VisibilityError& e) {
   switch (e.code) {
-    case cad::VisibilityErrorCode::invalid_view: return field_problem("/view", e.message);
+    case cad::VisibilityErrorCode::invalid_view:  // e.view: 0 = view, k = more_views[k − 1]
+      return field_problem(e.view ? "/more_views/" + std::to_string(e.view - 1) + "/view" : std::string("/view"), e.message);
     case cad::VisibilityErrorCode::invalid_options: return field_problem("", e.message);
+    case cad::VisibilityErrorCode::invalid_point: return field_problem("/points/" + std::to_string(e.point), e.message);
     case cad::VisibilityErrorCode::nothing_visible: break;
   }
   return http::problem_response(422, e.message);

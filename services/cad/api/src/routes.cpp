@@ -191,8 +191,16 @@ http::Response CadService::visible(http::Request& req) {
   if (!mesh) return mesh.error();
   auto options = decode_visibility(*body);
   if (!options) return options.error();
+  auto sights = decode_sights(body->value("points", nlohmann::json::array()), "/points");  // schema: ≤ 10,000
+  if (!sights) return sights.error();
   auto surface = cad::sample_visible_surface(*(*mesh)->scene, (*mesh)->loaded.mesh, *options);
   if (!surface) return problem_for(surface.error());
+  nlohmann::json states = nlohmann::json::array();
+  if (body->contains("points")) {
+    auto seen = cad::point_visibility(*(*mesh)->scene, *options, *sights);
+    if (!seen) return problem_for(seen.error());
+    for (const cad::PointState s : *seen) states.push_back(cad::to_string(s));
+  }
   auto cloud = artifacts_.put(cloud::encode_ply(surface->samples), "application/x-ply");
   if (!cloud) return artifacts::problem_for(cloud.error());
   nlohmann::json out = {{"cloud", cloud->id.str()},
@@ -204,6 +212,7 @@ http::Response CadService::visible(http::Request& req) {
     if (!png) return artifacts::problem_for(png.error());
     out["depth_image"] = png->id.str();
   }
+  if (body->contains("points")) out["point_visibility"] = std::move(states);
   return service::json_ok(200, out);
 }
 
