@@ -354,13 +354,13 @@ TEST_F(CadContract, VisibleRequestErrorsPointAtTheirMember) {
   EXPECT_EQ(pointer_of({{"view", top}, {"points", {{{"weld", {5, 5, 10}}, {"approach", {5, 5, 20}}},
                                                    {{"weld", {5, 5, 10}}, {"approach", {5, 5, 10}}}}}}),
             "/points/1/approach");
-  // Limits: 16 more views, 10,000 points (the schema's maxItems).
-  nlohmann::json seventeen = nlohmann::json::array();
-  for (int k = 0; k < 17; ++k) seventeen.push_back({{"view", top}});
-  EXPECT_EQ(pointer_of({{"view", top}, {"more_views", seventeen}}), "/more_views");
-  nlohmann::json sixteen = seventeen;
-  sixteen.erase(sixteen.begin());
-  EXPECT_EQ(post("/v1/meshes/" + id + "/visible", nlohmann::json{{"view", top}, {"more_views", sixteen}, {"max_points", 10}}.dump()).status, 200u);
+  // Limits: 63 more views (a job's 64 scans), 10,000 points (the schema's maxItems).
+  nlohmann::json too_many = nlohmann::json::array();
+  for (int k = 0; k < 64; ++k) too_many.push_back({{"view", top}});
+  EXPECT_EQ(pointer_of({{"view", top}, {"more_views", too_many}}), "/more_views");
+  nlohmann::json most = too_many;
+  most.erase(most.begin());
+  EXPECT_EQ(post("/v1/meshes/" + id + "/visible", nlohmann::json{{"view", top}, {"more_views", most}, {"max_points", 10}}.dump()).status, 200u);
   nlohmann::json many = nlohmann::json::array();
   for (int k = 0; k < 10001; ++k) many.push_back({{"weld", {5, 5, 10}}, {"approach", {5, 5, 20}}});
   EXPECT_EQ(pointer_of({{"view", top}, {"points", many}}), "/points");

@@ -120,8 +120,14 @@ struct FakeCell {
       }
       return nlohmann::json{{"approach_mode", "bbox"}, {"control_points", cps}};
     });
-    cad.route("/v1/meshes/{id}/visible", [](const nlohmann::json&) {
-      return nlohmann::json{{"cloud", fake_id('1')}, {"count", 1000}, {"visible_area_mm2", 200.0}};
+    cad.route("/v1/meshes/{id}/visible", [](const nlohmann::json& b) {
+      nlohmann::json out = {{"cloud", fake_id('1')}, {"count", 1000}, {"visible_area_mm2", 200.0}};
+      if (b.contains("points")) {  // the last point is hidden from the scanner
+        out["point_visibility"] = nlohmann::json::array();
+        for (std::size_t k = 0; k < b["points"].size(); ++k)
+          out["point_visibility"].push_back(k + 1 < b["points"].size() ? "visible" : "occluded");
+      }
+      return out;
     });
     auto scanned = [](const nlohmann::json&) {
       return nlohmann::json{{"cloud", fake_id('2')}, {"mesh", fake_id('3')}, {"points", 5000}, {"report", nlohmann::json::object()}};

@@ -59,6 +59,12 @@ TEST_F(OrchestratorJobs, JobRunsToSucceededWithTheResultOfDesignSection5) {
   EXPECT_NEAR(camera["pose"]["position"][0].get<double>(), -400, 1e-9);
   EXPECT_NEAR(camera["pose"]["position"][2].get<double>(), 400, 1e-9);
   EXPECT_NEAR(visible["second_centre"][2].get<double>(), 500, 1e-9);  // projector (400, 0, 0) → (−400, 0, 500)
+  EXPECT_EQ(camera["near_mm"], 250);  // the calibration's depth range
+  EXPECT_EQ(camera["far_mm"], 450);
+  EXPECT_FALSE(visible.contains("more_views"));  // one image scan
+  // The path's control points, each as its weld point p2 and approach point p1.
+  EXPECT_EQ(visible["points"], nlohmann::json({{{"weld", {0.0, 0.0, 10.0}}, {"approach", {0.0, 0.0, 50.0}}},
+                                               {{"weld", {10.0, 0.0, 10.0}}, {"approach", {10.0, 0.0, 50.0}}}}));
   EXPECT_TRUE(matches_schema(cell_.scan.last("/v1/scans/decode").dump(), "scan-decode-request.schema.json"));
   const auto verify = cell_.registration.last("/v1/verify");
   EXPECT_TRUE(matches_schema(verify.dump(), "registration-verify-request.schema.json"));
@@ -66,6 +72,14 @@ TEST_F(OrchestratorJobs, JobRunsToSucceededWithTheResultOfDesignSection5) {
   EXPECT_EQ(verify["scan"], nlohmann::json({{"mesh", fake_id('3')}}));  // the scanned surface
   EXPECT_EQ(verify["thresholds"]["local_rmse_mm"], 0.5);
   EXPECT_EQ(verify["control_points"].size(), 2u);
+  // The visible step's states go on to verify once the registration schema takes them (main's
+  // registration-verify-request.schema.json gains control_point_visibility); until then never.
+  const auto verify_schema = nlohmann::json::parse(*json::proto_file("schemas/registration-verify-request.schema.json"));
+  if (verify_schema["properties"].contains("control_point_visibility")) {
+    EXPECT_EQ(verify["control_point_visibility"], nlohmann::json({"visible", "occluded"}));
+  } else {
+    EXPECT_FALSE(verify.contains("control_point_visibility"));
+  }
   const auto exported = cell_.exporter.last("/v1/programs");
   EXPECT_TRUE(matches_schema(exported.dump(), "export-programs-request.schema.json"));
   EXPECT_EQ(exported["settings"]["program"], "tee");

@@ -3,6 +3,7 @@ seampath_test(test_orchestrator_core LABEL unit
     artifact_store_test.cpp
     job_engine_test.cpp
     job_store_test.cpp
+    job_view_test.cpp
     sqlite_test.cpp
     token_file_test.cpp
   DEPS seampath_orchestrator_core seampath_service Threads::Threads)

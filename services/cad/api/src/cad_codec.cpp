@@ -128,7 +128,7 @@ tl::expected<cad::VisibilityOptions, http::Response> decode_visibility(const nlo
     if (!centre) return tl::make_unexpected(codec_problem(centre.error()));
     options.second_centre = *centre;
   }
-  const auto more = body.value("more_views", nlohmann::json::array());  // schema: at most 16
+  const auto more = body.value("more_views", nlohmann::json::array());  // schema: at most 63
   for (std::size_t i = 0; i < more.size(); ++i) {
     const std::string at = "/more_views/" + std::to_string(i);
     auto v = decode_view(more[i].at("view"), at + "/view");

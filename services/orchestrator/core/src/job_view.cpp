@@ -33,11 +33,13 @@ tl::expected<nlohmann::json, std::string> scanner_view(const nlohmann::json& sca
   Isometry3d T_S_cam = Isometry3d::Identity();
   T_S_cam.linear() = R_S_cam;
   T_S_cam.translation() = Vector3d(Dp, 0, Ds);
-  nlohmann::json body = {
-      {"view", {{"perspective", camera(T_base_S * T_S_cam, 1.0 / P, c["h0"].get<double>(), c["v0"].get<double>(),
-                                       c["width"].get<int>(), c["height"].get<int>())}}},
-      {"second_centre", geom::encode_point(T_base_S * Vector3d(Dp, 0, 0))}};
-  return body;
+  nlohmann::json perspective = camera(T_base_S * T_S_cam, 1.0 / P, c["h0"].get<double>(), c["v0"].get<double>(),
+                                      c["width"].get<int>(), c["height"].get<int>());
+  // The scanner measures nothing outside its depth range d = Dp − x_S, which is the camera's z.
+  perspective["near_mm"] = c["depth_range_mm"][0];
+  perspective["far_mm"] = c["depth_range_mm"][1];
+  return nlohmann::json{{"view", {{"perspective", std::move(perspective)}}},
+                        {"second_centre", geom::encode_point(T_base_S * Vector3d(Dp, 0, 0))}};
 }
 
 tl::expected<nlohmann::json, std::string> look_at(const nlohmann::json& view) {
@@ -66,17 +68,29 @@ tl::expected<nlohmann::json, std::string> look_at(const nlohmann::json& view) {
 
 }  // namespace
 
+nlohmann::json visibility_points(const nlohmann::json& control_points) {
+  nlohmann::json points = nlohmann::json::array();
+  for (const auto& cp : control_points) points.push_back({{"weld", cp.at("p2")}, {"approach", cp.at("p1")}});
+  return points;
+}
+
 tl::expected<nlohmann::json, std::string> visible_request(const nlohmann::json& job) {
   tl::expected<nlohmann::json, std::string> body = tl::make_unexpected(std::string("no view"));
   if (job.contains("view")) {
     body = look_at(job["view"]);
-  } else {
+  } else {  // every image scan's scanner: the first as the view, the others as more_views
+    nlohmann::json more = nlohmann::json::array();
     for (const auto& scan : job.value("scans", nlohmann::json::array())) {
-      if (scan.contains("image")) {
-        body = scanner_view(scan);
-        break;
+      if (!scan.contains("image")) continue;
+      auto view = scanner_view(scan);
+      if (!view) return view;
+      if (body) {
+        more.push_back(std::move(*view));
+      } else {
+        body = std::move(view);
       }
     }
+    if (body && !more.empty()) (*body)["more_views"] = std::move(more);
   }
   if (!body) return body;
   if (job.contains("visible")) {  // sampling options pass through

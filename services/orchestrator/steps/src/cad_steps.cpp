@@ -42,6 +42,9 @@ StepOutcome visible(const Service& cad, const StepContext& ctx) {
   if (id.empty()) return tl::make_unexpected(input_failure("cad", "no mesh_id from the mesh step"));
   auto body = orchestrator::visible_request(ctx.request);
   if (!body) return tl::make_unexpected(input_failure("cad", "visible surface: " + body.error()));
+  // The path step runs first (job_plan): each control point's visibility from the scans comes back.
+  if (auto path = ctx.outputs.find("path"); path != ctx.outputs.end() && path->second.contains("control_points"))
+    (*body)["points"] = orchestrator::visibility_points(path->second["control_points"]);
   return call_json(cad, "/v1/meshes/" + id + "/visible", *body);
 }
 
