@@ -49,7 +49,9 @@ class AreaSampler {
 
   const geom::TriangleMesh& mesh_;
   std::span<const ResolvedView> views_;
-  std::vector<std::vector<std::uint8_t>> outcode_;  // per view, per vertex; empty for orthographic
+  // Per view, per vertex; empty for orthographic. One byte per vertex and perspective view: the
+  // API's 64 views of a 2.5M-vertex mesh hold 160 MB while a request runs.
+  std::vector<std::vector<std::uint8_t>> outcode_;
   std::vector<double> tile_end_;       // cumulative weight at the end of each tile
 };
 

@@ -60,8 +60,8 @@ bool sees(const raycast::RayScene& scene, const ViewGeometry& view, const Vec3& 
   return gap < len && !scene.occluded(raycast::Ray{from, d}, 0, 1 - gap / len);
 }
 
-// Seen by one view: its centre and, where given, its second centre. Facing them and the frustum
-// sides are settled by the cull (AreaSampler::keeps) before this is asked.
+// Seen by one view: its centre and, where given, its second centre. Facing them is settled by the
+// cull (AreaSampler::keeps) before this is asked.
 bool seen_by(const raycast::RayScene& scene, const detail::ResolvedView& rv, const Vec3& p, const Vec3& n) {
   const ViewGeometry& view = rv.geometry;
   if (view.perspective) {

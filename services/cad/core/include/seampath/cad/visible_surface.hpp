@@ -13,8 +13,8 @@
 // frustum and depth range, and unoccluded from the centre (and the second centre): RayScene::occluded
 // on the segment, stopped 1e-6 of its length (plus Embree's float rounding) short of the point.
 // Candidate triangles are those that can hold a visible point at all: non-degenerate, facing
-// every centre (a plane faces a point or not as a whole) and not wholly outside one frustum
-// plane. That cull is exact, so it changes the cost, not the distribution.
+// every centre of a view (a plane faces a point or not as a whole) and not wholly outside one of
+// that view's frustum planes. That cull is exact, so it changes the cost, not the distribution.
 // Sample count: max_points, or density × visible area, where visible area = candidate area ×
 // accepted / drawn, refined after each batch; at most 50× the count's upper bound are drawn.
 // Deterministic for a seed whatever `threads` is: candidates are drawn in order on one thread,
