@@ -39,7 +39,8 @@ Outcome run_demo(bool deformed) {
   EXPECT_TRUE(frames);
 
   // The CAD as the scanner's camera sees it (S: camera at (Dp, 0, Ds) looking along −x, image
-  // right = +y, image down = −z), the projector as the second centre.
+  // right = +y, image down = −z) within its depth range (d = Dp − x is the camera's z), the
+  // projector as the second centre: as the job's visible step asks for it.
   const scan::Calibration& c = cell.calibration;
   const Eigen::Isometry3d T_base_S = cell.robot_pose * cell.hand_eye;
   Eigen::Matrix3d R_S_cam;
@@ -49,6 +50,7 @@ Outcome run_demo(bool deformed) {
   cad::PerspectiveView view;
   view.pose = geom::Pose::from_isometry(T_base_S * T_S_cam);
   view.fx = view.fy = 1 / c.P, view.cx = c.h0, view.cy = c.v0, view.width = c.width, view.height = c.height;
+  view.near_mm = c.depth_range_mm[0], view.far_mm = c.depth_range_mm[1];
   cad::VisibilityOptions vis;
   vis.view = view;
   vis.second_centre = T_base_S * geom::Vec3(c.Dp, 0, 0);
