@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "seampath/cad/picking.hpp"
+#include "seampath/cad/point_visibility.hpp"
 #include "seampath/path/tool_frames.hpp"
 #include "seampath/cad/visible_surface.hpp"
 #include "seampath/registration/verify.hpp"
@@ -21,6 +22,7 @@ using namespace seampath;
 struct Outcome {
   registration::VerifyResult result;
   std::vector<geom::Vec3> truth;
+  std::vector<cad::PointState> seen;  // each control point from the scanner (camera and projector)
 };
 
 Outcome run_demo(bool deformed) {
@@ -57,6 +59,10 @@ Outcome run_demo(bool deformed) {
   vis.max_points = 20000;
   auto visible = cad::sample_visible_surface(cad_scene, cad, vis);
   EXPECT_TRUE(visible) << (visible ? "" : visible.error().message);
+  std::vector<cad::ControlPointSight> sights;
+  for (const auto& in : inputs) sights.push_back({in.p2, in.p1});
+  auto seen = cad::point_visibility(cad_scene, vis, sights);
+  EXPECT_TRUE(seen);
 
   scan::SimulationOptions o;
   o.noise_sigma = 2, o.seed = 5;
@@ -72,7 +78,7 @@ Outcome run_demo(bool deformed) {
   vo.verdict.global_rmse_mm = 0.3, vo.verdict.local_rmse_mm = 0.3;
   auto result = registration::verify(visible->samples, *surface, *frames, Eigen::Isometry3d::Identity(), vo);
   EXPECT_TRUE(result) << (result ? "" : result.error().message);
-  return {*result, cell.true_seam_points};
+  return {*result, cell.true_seam_points, seen ? *seen : std::vector<cad::PointState>{}};
 }
 
 TEST(DemoPipeline, NominalPartProceedsWithEverySeamPointFound) {
@@ -91,6 +97,8 @@ TEST(DemoPipeline, NominalPartProceedsWithEverySeamPointFound) {
     EXPECT_FALSE(cp.missed);
     EXPECT_LT(err, 0.3);
   }
+  // The scan measured every control point, so the scanner sees each of them.
+  EXPECT_EQ(out.seen, std::vector<cad::PointState>(3, cad::PointState::visible));
   EXPECT_EQ(r.verdict.verdict, registration::Verdict::proceed);
 }
 
