@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "seampath/cad/picking.hpp"
+#include "seampath/cad/point_visibility.hpp"
 #include "seampath/path/tool_frames.hpp"
 #include "seampath/cad/visible_surface.hpp"
 #include "seampath/registration/verify.hpp"
@@ -21,6 +22,7 @@ using namespace seampath;
 struct Outcome {
   registration::VerifyResult result;
   std::vector<geom::Vec3> truth;
+  std::vector<cad::PointState> seen;  // each control point from the scanner (camera and projector)
 };
 
 Outcome run_demo(bool deformed) {
@@ -39,7 +41,8 @@ Outcome run_demo(bool deformed) {
   EXPECT_TRUE(frames);
 
   // The CAD as the scanner's camera sees it (S: camera at (Dp, 0, Ds) looking along −x, image
-  // right = +y, image down = −z), the projector as the second centre.
+  // right = +y, image down = −z) within its depth range (d = Dp − x is the camera's z), the
+  // projector as the second centre: as the job's visible step asks for it.
   const scan::Calibration& c = cell.calibration;
   const Eigen::Isometry3d T_base_S = cell.robot_pose * cell.hand_eye;
   Eigen::Matrix3d R_S_cam;
@@ -49,12 +52,17 @@ Outcome run_demo(bool deformed) {
   cad::PerspectiveView view;
   view.pose = geom::Pose::from_isometry(T_base_S * T_S_cam);
   view.fx = view.fy = 1 / c.P, view.cx = c.h0, view.cy = c.v0, view.width = c.width, view.height = c.height;
+  view.near_mm = c.depth_range_mm[0], view.far_mm = c.depth_range_mm[1];
   cad::VisibilityOptions vis;
   vis.view = view;
   vis.second_centre = T_base_S * geom::Vec3(c.Dp, 0, 0);
   vis.max_points = 20000;
   auto visible = cad::sample_visible_surface(cad_scene, cad, vis);
   EXPECT_TRUE(visible) << (visible ? "" : visible.error().message);
+  std::vector<cad::ControlPointSight> sights;
+  for (const auto& in : inputs) sights.push_back({in.p2, in.p1});
+  auto seen = cad::point_visibility(cad_scene, vis, sights);
+  EXPECT_TRUE(seen);
 
   scan::SimulationOptions o;
   o.noise_sigma = 2, o.seed = 5;
@@ -70,7 +78,7 @@ Outcome run_demo(bool deformed) {
   vo.verdict.global_rmse_mm = 0.3, vo.verdict.local_rmse_mm = 0.3;
   auto result = registration::verify(visible->samples, *surface, *frames, Eigen::Isometry3d::Identity(), vo);
   EXPECT_TRUE(result) << (result ? "" : result.error().message);
-  return {*result, cell.true_seam_points};
+  return {*result, cell.true_seam_points, seen ? *seen : std::vector<cad::PointState>{}};
 }
 
 TEST(DemoPipeline, NominalPartProceedsWithEverySeamPointFound) {
@@ -89,6 +97,8 @@ TEST(DemoPipeline, NominalPartProceedsWithEverySeamPointFound) {
     EXPECT_FALSE(cp.missed);
     EXPECT_LT(err, 0.3);
   }
+  // The scan measured every control point, so the scanner sees each of them.
+  EXPECT_EQ(out.seen, std::vector<cad::PointState>(3, cad::PointState::visible));
   EXPECT_EQ(r.verdict.verdict, registration::Verdict::proceed);
 }
 
