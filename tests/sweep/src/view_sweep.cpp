@@ -9,6 +9,7 @@
 #include <cstdlib>
 
 #include "seampath/cad/picking.hpp"
+#include "seampath/cad/point_visibility.hpp"
 #include "seampath/cad/visible_surface.hpp"
 #include "seampath/path/tool_frames.hpp"
 #include "seampath/registration/verify.hpp"
@@ -227,15 +228,25 @@ CaseOutcome run_case(const SweepCase& sc) {
   }
   auto frames = path::build_path(inputs, {});
   if (!frames) return finish("no path");
+  // The job's visible step: the union of every scanner's view (camera + projector), grazing
+  // surface left out, and each control point's visibility.
   cad::VisibilityOptions vis;
   vis.view = camera_view(T_base_S[0], calib);
   vis.second_centre = T_base_S[0] * Vec3(calib.Dp, 0, 0);
+  for (std::size_t v = 1; v < T_base_S.size(); ++v)
+    vis.more_views.push_back({camera_view(T_base_S[v], calib), T_base_S[v] * Vec3(calib.Dp, 0, 0)});
+  vis.max_incidence_deg = 75;
   vis.max_points = 20000;
   auto visible = cad::sample_visible_surface(scene, cad, vis);
   if (!visible) return finish("nothing visible");
+  std::vector<cad::ControlPointSight> sights;
+  for (const auto& in : inputs) sights.push_back({in.p2, in.p1});
+  auto sight = cad::point_visibility(scene, vis, sights);
+  if (!sight) return finish("point visibility failed");
 
   registration::VerifyOptions vo;  // the job's defaults: thresholds 0.5 / 0.5
   vo.verdict.global_rmse_mm = 0.5, vo.verdict.local_rmse_mm = 0.5;
+  for (const cad::PointState st : *sight) vo.control_point_visibility.emplace_back(cad::to_string(st));
   auto result = registration::verify(visible->samples, *surface, *frames, Eigen::Isometry3d::Identity(), vo);
   out.job_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   if (!result) return finish("verify refused its input");
@@ -253,6 +264,10 @@ CaseOutcome run_case(const SweepCase& sc) {
     const auto& cp = r.control_points[k];
     PointOutcome po;
     po.missed = cp.missed, po.reason = cp.miss_reason;
+    if (cp.missed && k < vo.control_point_visibility.size()) {
+      const std::string unseen = registration::unseen_reason(vo.control_point_visibility[k]);
+      if (!unseen.empty()) po.reason = unseen;
+    }
     const Vec3 e = cp.translated - truth[k];
     if (std::getenv("SWEEP_DEBUG"))
       std::printf("      cp %zu: dev %.3f offset %.3f seam %d lateral %.3f reg-truth %.3f\n", k, cp.deviation_mm, cp.offset_mm,

@@ -143,6 +143,7 @@ tl::expected<cad::VisibilityOptions, http::Response> decode_visibility(const nlo
     options.more_views.back().second_centre = second;
   }
   options.density_per_mm2 = body.value("density_per_mm2", options.density_per_mm2);
+  options.max_incidence_deg = body.value("max_incidence_deg", options.max_incidence_deg);  // schema: 0–90
   options.max_points = body.value("max_points", options.max_points);
   options.seed = body.value("seed", options.seed);
   options.want_depth_image = body.value("depth_image", false);

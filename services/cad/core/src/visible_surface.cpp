@@ -62,12 +62,19 @@ bool sees(const raycast::RayScene& scene, const ViewGeometry& view, const Vec3& 
 
 // Seen by one view: its centre and, where given, its second centre. Facing them is settled by the
 // cull (AreaSampler::keeps) before this is asked.
+bool facing(const detail::ResolvedView& rv, const Vec3& from, const Vec3& p, const Vec3& n) {
+  return rv.min_cos < 0 || n.dot((from - p).normalized()) >= rv.min_cos;
+}
+
 bool seen_by(const raycast::RayScene& scene, const detail::ResolvedView& rv, const Vec3& p, const Vec3& n) {
   const ViewGeometry& view = rv.geometry;
+  if (rv.second && !facing(rv, *rv.second, p, n)) return false;
   if (view.perspective) {
+    if (!facing(rv, view.origin, p, n)) return false;
     if (!detail::in_view(view, p) || !sees(scene, view, view.origin, p, n)) return false;
   } else {  // backwards from the point, against the viewing direction, out of the box
     const Vec3 back = -view.direction();
+    if (rv.min_cos >= 0 && n.dot(back) < rv.min_cos) return false;
     const double gap = kRelativeGap * view.diagonal_mm + kFloatGap * view.float_scale_mm / std::max(std::abs(n.dot(back)), kMinCos);
     if (scene.occluded(raycast::Ray{p, back}, gap, std::numeric_limits<double>::infinity())) return false;
   }

@@ -2,6 +2,7 @@
 // frustum tests.
 #include "visible_view.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -97,7 +98,8 @@ tl::expected<std::vector<ResolvedView>, VisibilityError> resolve_views(const Vis
     }
     if (second && !second->allFinite())
       return tl::unexpected(VisibilityError{VisibilityErrorCode::invalid_options, "second_centre must be finite", k});
-    out.push_back({*geometry, second});
+    const double limit = std::clamp(options.max_incidence_deg, 0.0, 90.0) * M_PI / 180;
+    out.push_back({*geometry, second, options.max_incidence_deg < 90 ? std::cos(limit) : -1.0});
   }
   return out;
 }

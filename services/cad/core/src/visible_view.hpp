@@ -35,6 +35,7 @@ struct ViewGeometry {
 struct ResolvedView {
   ViewGeometry geometry;
   std::optional<geom::Vec3> second;
+  double min_cos = -1;  // cos(max_incidence_deg): a sample must face each centre at least this much
 };
 
 // Validates the view (invalid_view) and fits an orthographic image plane to the box.

@@ -62,6 +62,11 @@ struct VisibilityOptions {
   // More views, each with its own second centre: a point is visible if any view sees it. The
   // depth image stays `view`'s.
   std::vector<ViewPair> more_views;
+  // A sample farther than this from facing a centre (the angle between its normal and the line
+  // to the centre; orthographic: the viewing direction) is not seen: a scanner measures nothing
+  // at grazing incidence, so such surface must not be matched against a scan that cannot have
+  // it. 90: no limit.
+  double max_incidence_deg = 90;
   double density_per_mm2 = 0;      // samples per mm² of visible area (0: use max_points)
   std::size_t max_points = 20000;  // upper bound on the number of samples
   std::uint64_t seed = 1;
