@@ -17,10 +17,12 @@ using geom::Vec3;
 constexpr int kMaxPlanes = 3;
 constexpr std::size_t kHypotheses = 48;  // plane hypotheses per extraction
 constexpr int kRefinements = 2;          // PCA refits on the inliers
+constexpr double kAgreeCos = 0.866;      // a point's normal within 30° of its plane's
 
 struct Plane {
   Vec3 centre = Vec3::Zero(), normal = Vec3::UnitZ();
   std::vector<std::uint32_t> inliers;  // into the local arrays
+  Vec3 seen_from = Vec3::Zero();       // the mean of its inliers' normals (zero: none known)
 };
 
 struct Local {
@@ -51,7 +53,22 @@ bool refine(const Local& s, const std::vector<std::uint32_t>& pool, double tol, 
     cov /= static_cast<double>(pl.inliers.size());
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
     if (!(eig.eigenvalues()(1) >= min_spread * min_spread)) return false;
-    if (round == kRefinements) break;
+    if (round == kRefinements) {
+      // One stripe's points are coplanar too, on the projector's light plane, and where the
+      // stripe bends over a corner they span an area: a surface's points face along its normal,
+      // a light plane's do not. Half of the inliers with a normal must agree within ~30°.
+      if (s.n.empty()) break;
+      std::size_t known = 0, agree = 0;
+      for (const std::uint32_t i : pl.inliers) {
+        if (s.n[i].squaredNorm() < 0.25) continue;
+        ++known;
+        agree += std::abs(s.n[i].dot(pl.normal)) >= kAgreeCos * s.n[i].norm();
+      }
+      if (known > 0 && 2 * agree < known) return false;
+      pl.seen_from = Vec3::Zero();
+      for (const std::uint32_t i : pl.inliers) pl.seen_from += s.n[i];
+      break;
+    }
     const Vec3 n = eig.eigenvectors().col(0);
     pl.centre = mean;
     pl.normal = n.normalized() * (n.dot(pl.normal) < 0 ? -1.0 : 1.0);
@@ -69,11 +86,12 @@ std::vector<Plane> fit_planes(const Local& s, const LineProbeOptions& o) {
     Plane best;
     std::size_t best_count = 0;
     for (std::size_t h = 0; h < kHypotheses; ++h) {
-      Vec3 c, n;
-      if (!s.n.empty()) {  // a point and its normal
+      Vec3 c, n = Vec3::Zero();
+      if (!s.n.empty()) {  // a point and its normal, where it has one
         const std::uint32_t i = pool[(h * pool.size()) / kHypotheses];
         c = s.q[i], n = s.n[i];
-      } else {  // three points
+      }
+      if (!(n.norm() > 1e-9)) {  // three points
         std::uniform_int_distribution<std::size_t> pick(0, pool.size() - 1);
         const Vec3 &a = s.q[pool[pick(rng)]], &b = s.q[pool[pick(rng)]], &e = s.q[pool[pick(rng)]];
         n = (b - a).cross(e - a);
@@ -146,6 +164,13 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
   out.planes = static_cast<int>(planes.size());
   if (planes.empty()) {
     out.miss = "the scan points around the approach line fit no plane";
+    return out;
+  }
+  // A surface the scanner saw from the other side (its points' normals face along d) is the back
+  // of the part as the torch comes: a web's far face, not this seam's.
+  std::erase_if(planes, [&](const Plane& pl) { return pl.seen_from.dot(d) > 0; });
+  if (planes.empty()) {
+    out.miss = "the scanned surface around the approach line faces away from it";
     return out;
   }
   for (Plane& pl : planes)

@@ -193,7 +193,9 @@ CaseOutcome run_case(const SweepCase& sc) {
   } else {
     std::vector<scan::Patch> patches;
     for (auto& c : clouds) patches.push_back({std::move(c), Eigen::Isometry3d::Identity()});
-    scan::MergeResult merged = scan::merge(patches, {});
+    scan::MergeOptions mo;
+    mo.voxel_mm = 0;  // the job's merge of stripe scans: every view's points as decoded
+    scan::MergeResult merged = scan::merge(patches, mo);
     auto s = registration::ScanSurface::from_cloud(std::move(merged.cloud));
     if (!s) return finish("the merged scan is too small");
     surface = std::move(*s);
@@ -205,12 +207,19 @@ CaseOutcome run_case(const SweepCase& sc) {
     // on the surface its points give (the cad path step with surface "points").
     if (first_mesh.vertices.empty()) return finish("the scan has no points");
     const geom::Aabb box = first_mesh.bbox();
-    const cloud::PointProbe probe(first_mesh.vertices);
+    const cloud::PointProbe probe = cad::scan_probe(first_mesh);
     const std::vector<cad::Pick> picks = cad::pick_on_points(probe, box, rays);
     for (std::size_t k = 0; k < picks.size(); ++k) {
       PointOutcome po;
       po.missed = !picks[k].hit;
-      if (po.missed) po.reason = "the ray meets no surface of the scan's points";
+      if (po.missed) {
+        po.reason = "the ray meets no surface of the scan's points";
+        if (std::getenv("SWEEP_DEBUG")) {
+          const auto span = cad::ray_box_interval(rays[k], box);
+          const cloud::LineProbe h = probe.probe_ray(rays[k].origin, rays[k].direction, 0, span ? span->second + 30 : 200);
+          std::printf("      online %zu: %s (points %zu planes %d radius %.1f)\n", k, h.miss.c_str(), h.points, h.planes, h.radius_mm);
+        }
+      }
       const Vec3 seam = T_true.linear() * Vec3::UnitX(), e = picks[k].p2 - truth[k];
       po.along_mm = e.dot(seam), po.across_mm = (e - po.along_mm * seam).norm();
       out.points.push_back(po);
@@ -251,6 +260,20 @@ CaseOutcome run_case(const SweepCase& sc) {
   out.job_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   if (!result) return finish("verify refused its input");
   const auto& r = *result;
+  if (std::getenv("SWEEP_DEBUG")) {
+    std::printf("      icp: %d iterations %s fitness %.3f rmse %.3f; residuals rmse %.3f median %.3f p95 %.3f max %.3f used %zu excluded %zu\n",
+                r.icp.iterations, registration::to_string(r.icp.stop), r.icp.fitness, r.icp.rmse_mm, r.residuals.stats.rmse_mm,
+                r.residuals.stats.median_mm, r.residuals.stats.p95_mm, r.residuals.stats.max_mm, r.residuals.used, r.residuals.excluded);
+    // Where the large residuals are, in the part's frame.
+    const Eigen::Isometry3d back = (r.icp.T_scan_cad * T_nominal).inverse();
+    int shown = 0;
+    for (std::size_t i = 0; i < r.residuals.distance_mm.size() && shown < 12; i += 7)
+      if (r.residuals.distance_mm[i] > 1.0) {
+        const Vec3 q = back * (r.icp.T_scan_cad * visible->samples.points[i]);
+        std::printf("        residual %.2f at part (%.1f, %.1f, %.1f)\n", r.residuals.distance_mm[i], q.x(), q.y(), q.z());
+        ++shown;
+      }
+  }
   out.verdict = registration::to_string(r.verdict.verdict);
   out.global_rmse_mm = r.verdict.global_rmse_mm, out.local_rmse_mm = r.verdict.local_rmse_mm;
   for (const auto& reason : r.verdict.reasons) out.reasons.push_back(reason.message);

@@ -1,7 +1,7 @@
-// Issue 15: the method beyond its sample's one view. Corners of the sweep's grid (every joint,
-// with and without a locating block; low, steep and turned views; stripes across, oblique and
-// nearly along the seam; both noise levels), each through the job's core calls
-// (seampath::sweep::run_case). Truth: the pick targets moved by the known true pose.
+// Issue 15: the method beyond its sample's one view. Cases of the sweep's grid (the whole grid:
+// bench_view_sweep, docs/view-sweep.md), each through the job's core calls
+// (seampath::sweep::run_case). The truth is independent of the method: the pick targets moved by
+// the true pose the simulator scanned the part at.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -14,36 +14,139 @@ namespace {
 using namespace seampath;
 using workpiece::JointType;
 
-void print(const char* label, const sweep::CaseOutcome& o) {
-  std::printf("%-44s %-8s cover %.2f across %.3f along %.3f global %.3f local %.3f pose %.3f° %.3f mm  %zu pts %.0f ms%s\n",
-              label, o.verdict.c_str(), o.coverage(), o.max_across_mm(), o.max_along_mm(), o.global_rmse_mm,
-              o.local_rmse_mm, o.pose_error_deg, o.pose_error_mm, o.decoded_points, o.job_ms,
-              o.along_constrained ? "" : " [along unconstrained]");
-  for (const auto& r : o.reasons) std::printf("    reason: %s\n", r.c_str());
-  if (!o.failure.empty()) std::printf("    failure: %s\n", o.failure.c_str());
-  for (std::size_t k = 0; k < o.points.size(); ++k)
-    if (o.points[k].missed) std::printf("    point %zu missed: %s\n", k, o.points[k].reason.c_str());
+std::string label(const sweep::SweepCase& c) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s%s, %zu view(s) from e%.0f a%.0f s%.0f, noise %.0f, %.1f° %.1f mm off%s",
+                workpiece::to_string(c.joint.type), c.joint.locating_block ? " + block" : "", c.views.size(),
+                c.views[0].elevation_deg, c.views[0].azimuth_deg, c.views[0].stripe_deg, c.noise_sigma, c.offset_deg,
+                c.offset_mm, c.online ? ", online" : "");
+  return buf;
 }
 
-sweep::SweepCase base_case(JointType type, bool block, double elevation, double azimuth, double stripe) {
+void print(const sweep::SweepCase& c, const sweep::CaseOutcome& o) {
+  std::printf("%-70s %-8s cover %.2f across %.3f along %.3f%s global %.3f local %.3f\n", label(c).c_str(),
+              o.verdict.c_str(), o.coverage(), o.max_across_mm(), o.max_along_mm(),
+              o.along_constrained ? "" : " (unconstrained)", o.global_rmse_mm, o.local_rmse_mm);
+  for (const auto& r : o.reasons) std::printf("    reason: %s\n", r.c_str());
+}
+
+sweep::SweepCase make(JointType type, bool block, sweep::ScanView view, double noise, std::uint64_t seed) {
   sweep::SweepCase c;
   c.joint.type = type, c.joint.locating_block = block;
-  c.views = {{elevation, azimuth, stripe}};
+  c.views = {view};
+  c.noise_sigma = noise;
+  c.offset_deg = 1.7, c.offset_mm = 3.8;  // the issue's trial
+  c.seed = seed;
   return c;
 }
 
-TEST(ViewSweep, Explore) {
-  for (JointType t : {JointType::tee, JointType::lap, JointType::outside_corner, JointType::butt}) {
+// Where camera and projector both see the seam: every point measured, ≤ 0.2 mm across the seam,
+// ≤ 0.5 mm along it where the scan fixes that direction (else reported unconstrained), proceed.
+// The envelope where this holds today (docs/view-sweep.md has the whole grid and where it does
+// not): stripes across the seam, image noise σ 2, views 45–65° high and up to 30° turned.
+TEST(ViewSweep, SeenSeamsAreMeasuredAcrossEveryJointAndView) {
+  std::uint64_t seed = 1;
+  for (JointType t : {JointType::tee, JointType::lap, JointType::outside_corner}) {
     for (bool block : {false, true}) {
-      for (auto v : {sweep::ScanView{45, 0, 90}, sweep::ScanView{65, 30, 90}, sweep::ScanView{30, -60, 45},
-                     sweep::ScanView{85, 0, 15}}) {
-        sweep::SweepCase c = base_case(t, block, v.elevation_deg, v.azimuth_deg, v.stripe_deg);
-        c.offset_deg = 1.7, c.offset_mm = 3.8;
-        char label[128];
-        std::snprintf(label, sizeof label, "%s%s e%.0f a%.0f s%.0f", workpiece::to_string(t), block ? "+block" : "",
-                      v.elevation_deg, v.azimuth_deg, v.stripe_deg);
-        print(label, sweep::run_case(c));
+      for (const sweep::ScanView v : {sweep::ScanView{45, 0, 90}, sweep::ScanView{65, 30, 90}, sweep::ScanView{65, -30, 90}}) {
+        const sweep::SweepCase c = make(t, block, v, 2, seed);
+        ++seed;
+        const sweep::CaseOutcome o = sweep::run_case(c);
+        print(c, o);
+        SCOPED_TRACE(label(c));
+        EXPECT_EQ(o.coverage(), 1.0);
+        EXPECT_LE(o.max_across_mm(), 0.2);
+        if (o.along_constrained) EXPECT_LE(o.max_along_mm(), 0.5);
+        else EXPECT_FALSE(o.notes.empty());  // the unconstrained direction is said
+        EXPECT_EQ(o.verdict, "proceed");
       }
+    }
+  }
+}
+
+// The butt joint from straight-on views (its seam is a gap in one plane: across the seam only
+// the plates' edges place it, see docs/view-sweep.md for the views where that fails).
+TEST(ViewSweep, ButtJointFromStraightOnViews) {
+  for (bool block : {false, true}) {
+    const sweep::SweepCase c = make(JointType::butt, block, {45, 0, 90}, 2, 40 + block);
+    const sweep::CaseOutcome o = sweep::run_case(c);
+    print(c, o);
+    EXPECT_EQ(o.coverage(), 1.0);
+    EXPECT_LE(o.max_across_mm(), 0.2);
+    EXPECT_EQ(o.verdict, "proceed");
+  }
+}
+
+// The deformed variant with the second plate tilted 2° about the seam is flagged. (Shifted 1 mm
+// across the seam it is not yet, on plates whose faces do not fix that direction: the shift then
+// fits as a shift of the whole part, and the points go to the real seam. docs/view-sweep.md.)
+TEST(ViewSweep, TiltedPlatesAreFlaggedInEveryView) {
+  std::uint64_t seed = 100;
+  for (JointType t : {JointType::tee, JointType::lap, JointType::outside_corner}) {
+    for (const sweep::ScanView v : {sweep::ScanView{45, 0, 90}, sweep::ScanView{65, 30, 90}, sweep::ScanView{65, -30, 90}}) {
+      sweep::SweepCase c = make(t, false, v, 2, seed++);
+      c.joint.tilt_deg = 2;
+      const sweep::CaseOutcome o = sweep::run_case(c);
+      print(c, o);
+      SCOPED_TRACE(label(c) + ", tilted 2°");
+      EXPECT_EQ(o.verdict, "flagged");
+      EXPECT_FALSE(o.reasons.empty());
+    }
+  }
+}
+
+// Seen from behind the web, the seam is hidden: every point missed, and the reason says why.
+TEST(ViewSweep, AHiddenSeamIsMissedWithItsReason) {
+  const sweep::SweepCase c = make(JointType::tee, false, {45, 180, 90}, 2, 7);
+  const sweep::CaseOutcome o = sweep::run_case(c);
+  print(c, o);
+  EXPECT_EQ(o.verdict, "flagged");
+  ASSERT_EQ(o.points.size(), 7u);
+  for (const auto& p : o.points) {
+    EXPECT_TRUE(p.missed);
+    EXPECT_EQ(p.reason, "occluded from the camera");
+  }
+}
+
+// Two and three views of one part in one job: at least as complete and as accurate as the best
+// single view.
+TEST(ViewSweep, MoreViewsAreAtLeastAsAccurate) {
+  for (JointType t : {JointType::tee, JointType::lap}) {
+    const std::vector<sweep::ScanView> views = {{45, 0, 90}, {65, 30, 90}, {65, -30, 90}};
+    double best = 1e9;
+    for (const auto& v : views) {
+      const sweep::SweepCase c = make(t, true, v, 2, 9);
+      const auto o = sweep::run_case(c);
+      print(c, o);
+      if (o.coverage() == 1.0) best = std::min(best, o.max_across_mm());
+    }
+    for (std::size_t n : {2u, 3u}) {
+      sweep::SweepCase c = make(t, true, views[0], 2, 9);
+      c.views.assign(views.begin(), views.begin() + static_cast<std::ptrdiff_t>(n));
+      const auto o = sweep::run_case(c);
+      print(c, o);
+      SCOPED_TRACE(label(c));
+      EXPECT_EQ(o.coverage(), 1.0);
+      EXPECT_LE(o.max_across_mm(), std::max(best, 0.05) + 0.05);
+      EXPECT_EQ(o.verdict, "proceed");
+    }
+  }
+}
+
+// Online mode (no CAD): rays aimed at the true seam pick on the scan's own points (from views
+// facing the seam; steeper and turned views fail today, docs/view-sweep.md).
+TEST(ViewSweep, OnlinePicksLandOnTheSeam) {
+  std::uint64_t seed = 200;
+  for (JointType t : {JointType::tee, JointType::lap, JointType::outside_corner}) {
+    for (const sweep::ScanView v : {sweep::ScanView{45, 0, 90}}) {
+      sweep::SweepCase c = make(t, false, v, 2, seed++);
+      c.online = true;
+      const auto o = sweep::run_case(c);
+      print(c, o);
+      SCOPED_TRACE(label(c));
+      EXPECT_EQ(o.coverage(), 1.0);
+      EXPECT_LE(o.max_across_mm(), 0.2);
+      EXPECT_LE(o.max_along_mm(), 0.5);
     }
   }
 }
@@ -52,12 +155,12 @@ TEST(ViewSweep, Explore) {
 namespace {
 TEST(ViewSweep, One) {
   const char* e = std::getenv("SWEEP_CASE");
-  if (!e) GTEST_SKIP();
-  int type = 0, block = 0;
+  if (!e) GTEST_SKIP() << "set SWEEP_CASE=\"type block elevation azimuth stripe online\" to run one case";
+  int type = 0, block = 0, online = 0;
   double el = 45, az = 0, st = 90;
-  std::sscanf(e, "%d %d %lf %lf %lf", &type, &block, &el, &az, &st);
-  sweep::SweepCase c = base_case(static_cast<JointType>(type), block, el, az, st);
-  c.offset_deg = 1.7, c.offset_mm = 3.8;
-  print("one", sweep::run_case(c));
+  std::sscanf(e, "%d %d %lf %lf %lf %d", &type, &block, &el, &az, &st, &online);
+  sweep::SweepCase c = make(static_cast<JointType>(type), block, {el, az, st}, 2, 1);
+  c.online = online;
+  print(c, sweep::run_case(c));
 }
 }  // namespace

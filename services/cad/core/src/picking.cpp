@@ -103,6 +103,18 @@ std::vector<Pick> pick(const raycast::RayScene& scene, const geom::TriangleMesh&
   return picks;
 }
 
+cloud::PointProbe scan_probe(const geom::TriangleMesh& mesh) {
+  std::vector<Vec3> normals(mesh.vertices.size(), Vec3::Zero());
+  for (const auto& t : mesh.triangles) {
+    const Vec3& a = mesh.vertices[static_cast<std::size_t>(t[0])];
+    const Vec3 n = (mesh.vertices[static_cast<std::size_t>(t[1])] - a).cross(mesh.vertices[static_cast<std::size_t>(t[2])] - a);
+    if (!n.allFinite()) continue;
+    for (int k = 0; k < 3; ++k) normals[static_cast<std::size_t>(t[k])] += n;  // |n| = 2 × area
+  }
+  for (Vec3& n : normals) n = n.norm() > 0 ? n.normalized() : Vec3::Zero();
+  return cloud::PointProbe(mesh.vertices, std::move(normals));
+}
+
 std::vector<Pick> pick_on_points(const cloud::PointProbe& probe, const geom::Aabb& bounds,
                                  std::span<const raycast::Ray> rays, double clearance_mm) {
   if (!(clearance_mm > 0) || !std::isfinite(clearance_mm))

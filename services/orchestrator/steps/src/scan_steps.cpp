@@ -20,6 +20,11 @@ StepOutcome merge(const Service& service, const StepContext& ctx) {
     patches.push_back({{"cloud", out->second["cloud"]}, {"format", "ply"}});
   }
   nlohmann::json body = ctx.request.value("merge", nlohmann::json::object());
+  // Decoded stripe images are merged as they are: voxel averaging across views would blur each
+  // view's seam corners (issue 15: more views must not be less accurate than the best one).
+  bool images = true;
+  for (const auto& s : ctx.request["scans"]) images = images && s.contains("image");
+  if (images && !body.contains("voxel_mm")) body["voxel_mm"] = 0;
   body["patches"] = std::move(patches);
   return call_json(service, "/v1/scans/merge", body);
 }

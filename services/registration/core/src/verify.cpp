@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <limits>
+#include <string>
 
 namespace seampath::registration {
 
@@ -21,6 +22,17 @@ tl::expected<VerifyResult, Error> verify(const geom::PointCloud& cad_sample, con
   auto moved = translate_control_points(control_points, out.icp.T_scan_cad, scan, options.control_points);
   if (!moved) return tl::unexpected(moved.error());
   out.control_points = std::move(*moved);
+  // A point the scanner could not see is missed whatever the scan has near its line: what lies
+  // there is some other surface (the far side of a web), and a guess is worse than no point.
+  for (std::size_t k = 0; k < out.control_points.size() && k < options.control_point_visibility.size(); ++k) {
+    const std::string why = unseen_reason(options.control_point_visibility[k]);
+    TranslatedControlPoint& cp = out.control_points[k];
+    if (why.empty() || cp.missed) continue;
+    const geom::Vec3 back = cp.registered - cp.translated;
+    cp.missed = true, cp.miss_reason = why, cp.on_seam = false, cp.lateral_mm = 0;
+    cp.translated = cp.registered, cp.approach += back, cp.retreat += back;
+    cp.deviation_mm = 0, cp.offset_mm = 0, cp.surface_normal = geom::Vec3::Zero();
+  }
   const bool registered = out.icp.stop != StopReason::no_overlap && out.residuals.used > 0;
   out.verdict = decide(registered ? out.residuals.stats.rmse_mm : std::numeric_limits<double>::quiet_NaN(),
                        out.control_points, options.verdict, options.control_point_visibility);
