@@ -14,10 +14,14 @@ namespace {
 
 using geom::Vec3;
 
-constexpr int kMaxPlanes = 3;
+constexpr int kMaxPlanes = 4;
 constexpr std::size_t kHypotheses = 48;  // plane hypotheses per extraction
+constexpr std::size_t kTries = 8;         // hypotheses refined per extraction, best first
 constexpr int kRefinements = 2;          // PCA refits on the inliers
-constexpr double kAgreeCos = 0.866;      // a point's normal within 30° of its plane's
+constexpr double kAgreeCos = 0.866;
+constexpr double kEdgeSlackMm = 1.5;      // a crossing this near a plane's points needs no footprint test
+constexpr double kMaxGapDeg = 200;
+constexpr double kConfirmMm = 0.3;        // two radii agreeing this well agree      // a point's normal within 30° of its plane's
 
 struct Plane {
   Vec3 centre = Vec3::Zero(), normal = Vec3::UnitZ();
@@ -76,15 +80,21 @@ bool refine(const Local& s, const std::vector<std::uint32_t>& pool, double tol, 
   return true;
 }
 
-// Sequential RANSAC: the best-supported plane, its inliers removed, again.
-std::vector<Plane> fit_planes(const Local& s, const LineProbeOptions& o) {
+// Sequential RANSAC: the best-supported plane, its inliers removed, again. A hypothesis whose
+// inliers turn out to be one stripe (no area) gives way to the next best.
+std::vector<Plane> fit_planes(const Local& s, double radius, const LineProbeOptions& o) {
   std::vector<Plane> planes;
   std::vector<std::uint32_t> pool(s.q.size());
   for (std::uint32_t i = 0; i < pool.size(); ++i) pool[i] = i;
   std::mt19937 rng(12345);  // deterministic: the same scan, the same answer
+  const double spread = std::max(o.min_spread_mm, o.min_spread_ratio * radius);
+  struct Hypothesis {
+    std::size_t count;
+    Vec3 c, n;
+  };
+  std::vector<Hypothesis> hyps;
   while (planes.size() < kMaxPlanes && pool.size() >= o.min_plane_points) {
-    Plane best;
-    std::size_t best_count = 0;
+    hyps.clear();
     for (std::size_t h = 0; h < kHypotheses; ++h) {
       Vec3 c, n = Vec3::Zero();
       if (!s.n.empty()) {  // a point and its normal, where it has one
@@ -100,16 +110,20 @@ std::vector<Plane> fit_planes(const Local& s, const LineProbeOptions& o) {
       if (!(n.norm() > 1e-9)) continue;
       n.normalize();
       const std::size_t k = count_inliers(s, pool, c, n, o.plane_tolerance_mm);
-      if (k > best_count) best_count = k, best.centre = c, best.normal = n;
+      if (k >= o.min_plane_points) hyps.push_back({k, c, n});
     }
-    if (best_count < o.min_plane_points || !refine(s, pool, o.plane_tolerance_mm, o.min_spread_mm, best) ||
-        best.inliers.size() < o.min_plane_points)
-      break;
+    std::sort(hyps.begin(), hyps.end(), [](const Hypothesis& a, const Hypothesis& b) { return a.count > b.count; });
+    Plane best;
+    bool found = false;
+    for (std::size_t h = 0; h < std::min<std::size_t>(hyps.size(), kTries) && !found; ++h) {
+      best.centre = hyps[h].c, best.normal = hyps[h].n;
+      found = refine(s, pool, o.plane_tolerance_mm, spread, best) && best.inliers.size() >= o.min_plane_points;
+    }
+    if (!found) break;
     std::vector<std::uint32_t> rest;
     std::size_t j = 0;
-    std::vector<std::uint32_t> sorted = best.inliers;  // inliers are in pool order already
-    for (const std::uint32_t i : pool) {
-      if (j < sorted.size() && sorted[j] == i) {
+    for (const std::uint32_t i : pool) {  // inliers are in pool order already
+      if (j < best.inliers.size() && best.inliers[j] == i) {
         ++j;
         continue;
       }
@@ -138,6 +152,21 @@ Crossing cross(const Local& s, const Plane& pl, const Vec3& p, const Vec3& d, do
   double nearest = std::numeric_limits<double>::infinity();
   for (const std::uint32_t i : pl.inliers) nearest = std::min(nearest, (s.q[i] - x).squaredNorm());
   if (nearest > support * support) return {};
+  if (nearest <= kEdgeSlackMm * kEdgeSlackMm) return {true, t};
+  // Between the points (stripes) only inside their footprint, up to its edge: seen from x in the
+  // plane, the inliers leave no empty sector wider than kMaxGapDeg (a half-plane at an edge,
+  // a seam's corner; more where x lies past the edge), so a plate is not extended beyond it.
+  const Vec3 e1 = pl.normal.unitOrthogonal(), e2 = pl.normal.cross(e1);
+  std::vector<double> angles;
+  angles.reserve(pl.inliers.size());
+  for (const std::uint32_t i : pl.inliers) {
+    const Vec3 r = s.q[i] - x;
+    angles.push_back(std::atan2(r.dot(e2), r.dot(e1)));
+  }
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2 * M_PI - angles.back();
+  for (std::size_t k = 1; k < angles.size(); ++k) gap = std::max(gap, angles[k] - angles[k - 1]);
+  if (gap > kMaxGapDeg * M_PI / 180) return {};
   return {true, t};
 }
 
@@ -160,7 +189,7 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
     out.miss = "no scan points around the approach line";
     return out;
   }
-  std::vector<Plane> planes = fit_planes(s, o);
+  std::vector<Plane> planes = fit_planes(s, radius_mm, o);
   out.planes = static_cast<int>(planes.size());
   if (planes.empty()) {
     out.miss = "the scan points around the approach line fit no plane";
@@ -176,7 +205,20 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
   for (Plane& pl : planes)
     if (pl.normal.dot(d) > 0) pl.normal = -pl.normal;  // facing the approach side
 
-  // The corner: the two best-supported planes, if they differ enough in direction.
+  // The surfaces nearest the line's point first (a wide cylinder also takes in other features:
+  // a block beside the seam, the far edge of a plate); the corner: the nearest plane and the
+  // nearest one that differs enough in direction from it.
+  auto gap_to_p = [&](const Plane& pl) {
+    double g = std::numeric_limits<double>::infinity();
+    for (const std::uint32_t i : pl.inliers) g = std::min(g, (s.q[i] - p).squaredNorm());
+    return g;
+  };
+  std::vector<std::pair<double, std::size_t>> order;
+  for (std::size_t k = 0; k < planes.size(); ++k) order.emplace_back(gap_to_p(planes[k]), k);
+  std::sort(order.begin(), order.end());
+  std::vector<Plane> sorted;
+  for (const auto& [g, k] : order) sorted.push_back(std::move(planes[k]));
+  planes = std::move(sorted);
   const double kink_cos = std::cos(o.kink_deg * M_PI / 180);
   int a = 0, b = -1;
   for (int k = 1; k < static_cast<int>(planes.size()) && b < 0; ++k)
@@ -294,7 +336,7 @@ LineProbe probe_line_growing(std::span<const Vec3> points, std::span<const Vec3>
   const bool with_normals = normals.size() == points.size();
   std::vector<Vec3> q, n;
   std::vector<std::size_t> idx;
-  for (double r = o.radius_mm; r <= o.max_radius_mm * (1 + 1e-9); r *= 2) {
+  auto at_radius = [&](double r) {
     // Balls of radius r·√2 every r along the line cover the cylinder of radius r.
     idx.clear();
     for (double t = -search_mm - r; t <= search_mm + r; t += r) near(p + t * d, r * std::sqrt(2.0), idx);
@@ -305,8 +347,20 @@ LineProbe probe_line_growing(std::span<const Vec3> points, std::span<const Vec3>
       q.push_back(points[i]);
       if (with_normals) n.push_back(normals[i]);
     }
-    last = probe_line(q, n, p, d, search_mm, r, o);
-    if (last.hit) return last;
+    return probe_line(q, n, p, d, search_mm, r, o);
+  };
+  for (double r = o.radius_mm; r <= o.max_radius_mm * (1 + 1e-9); r *= 2) {
+    last = at_radius(r);
+    if (last.hit) {
+      // Checked at the next radius: a first hit from the points of one stripe (sparse stripes)
+      // can sit on a plane tilted about it, and a wider cylinder can take in another feature.
+      // Where the two disagree, the one nearer the line's point (the registered weld point).
+      const double wider = std::min(2 * r, o.max_radius_mm);
+      if (wider <= r) return last;
+      const LineProbe check = at_radius(wider);
+      if (!check.hit || (check.point - last.point).norm() <= kConfirmMm) return last;
+      return (check.point - p).norm() < (last.point - p).norm() ? check : last;
+    }
     if (r >= o.max_radius_mm) break;
     if (r * 2 > o.max_radius_mm) r = o.max_radius_mm / 2;  // the last round at exactly the maximum
   }

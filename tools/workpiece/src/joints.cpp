@@ -45,7 +45,7 @@ Joint make_joint(const JointOptions& o) {
       j.seam_origin = Vec3(0, 0.5 * t, t);
       j.approach_out = Vec3(0, 1, 1).normalized();
       shift = Vec3(0, o.shift_mm, 0);
-      block_min = Vec3(200, 40, t);
+      block_min = Vec3(200, 55, t);
       // The web leans over the seam side (towards +y) about its foot there.
       second = deformed(std::move(second), o, shift, j.seam_origin, -X);
       break;
@@ -56,7 +56,7 @@ Joint make_joint(const JointOptions& o) {
       j.seam_origin = Vec3(0, 0, t);
       j.approach_out = Vec3(0, 1, 1).normalized();
       shift = Vec3(0, o.shift_mm, 0);
-      block_min = Vec3(200, 40, t);
+      block_min = Vec3(200, 55, t);
       // The upper plate lifts off the lower one away from the seam (a lap not pressed down).
       second = deformed(std::move(second), o, shift, j.seam_origin, -X);
       break;
@@ -80,7 +80,7 @@ Joint make_joint(const JointOptions& o) {
       j.seam_origin = Vec3(0, 0, t);
       j.approach_out = Vec3::UnitZ();
       shift = Vec3(0, o.shift_mm, 0);
-      block_min = Vec3(200, 40, t);
+      block_min = Vec3(200, 55, t);
       // The second plate sags about its edge at the gap.
       second = deformed(std::move(second), o, shift, Vec3(0, 0.5 * o.gap, t), -X);
       break;

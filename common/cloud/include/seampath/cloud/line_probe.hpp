@@ -25,7 +25,10 @@ struct LineProbeOptions {
   double max_radius_mm = 24;       // … doubled up to this while no surface is found (sparse stripes)
   double plane_tolerance_mm = 0.3; // a point this close to a plane is one of its inliers
   std::size_t min_plane_points = 6;
-  double min_spread_mm = 1;        // a plane's inliers must span an area: RMS spread across their main axis
+  // A plane's inliers must span an area, not one stripe's line: their RMS spread across their
+  // main axis at least min_spread_mm and min_spread_ratio × the cylinder's radius.
+  double min_spread_mm = 1;
+  double min_spread_ratio = 0.2;
   double kink_deg = 20;            // two planes whose normals differ this much form a corner
   double seam_capture_mm = 2.5;    // a corner line this close to the line is the point's seam
   double min_cosine = 0.2;         // a plane within ~78° of the line is too grazing to cross
