@@ -69,7 +69,7 @@ TEST_F(OrchestratorJobs, JobRunsToSucceededWithTheResultOfDesignSection5) {
   const auto verify = cell_.registration.last("/v1/verify");
   EXPECT_TRUE(matches_schema(verify.dump(), "registration-verify-request.schema.json"));
   EXPECT_EQ(verify["cad_sample"], fake_id('1'));
-  EXPECT_EQ(verify["scan"], nlohmann::json({{"mesh", fake_id('3')}}));  // the scanned surface
+  EXPECT_EQ(verify["scan"], nlohmann::json({{"cloud", fake_id('2')}}));  // the scan's points, not its mesh
   EXPECT_EQ(verify["thresholds"]["local_rmse_mm"], 0.5);
   EXPECT_EQ(verify["control_points"].size(), 2u);
   // The visible step's states go on to verify once the registration schema takes them (main's

@@ -1,6 +1,7 @@
 // registration service adapter: POST /v1/verify (registration-verify-request.schema.json).
-// Request: the visible CAD sample, the scan (its scanned mesh where there is one, which the
-// service measures against as a surface, else the cloud: the schema takes one of them), the
+// Request: the visible CAD sample, the scan's cloud (always its points, never the grid mesh: a
+// stripe scan's mesh has no triangles across stripes or at a seam's corner, where the control
+// points are, while the points are there; the decoded cloud carries the grid normals), the
 // cad path step's control points as they are, the visible step's state of each (see below), the
 // job's thresholds and `registration` options, and want_residuals (default on: the residual
 // artifact shows up among the step's artifacts).
@@ -29,12 +30,10 @@ bool verify_takes_visibility() {
 
 nlohmann::json verify_body(const StepContext& ctx) {
   const auto& scan = ctx.outputs.at(orchestrator::final_scan_step(ctx.request));
-  nlohmann::json scan_ref = scan.contains("mesh") ? nlohmann::json{{"mesh", scan["mesh"]}}
-                                                   : nlohmann::json{{"cloud", scan["cloud"]}};
   const nlohmann::json& cps = ctx.outputs.at("path")["control_points"];
   nlohmann::json body = ctx.request.value("registration", nlohmann::json::object());
   body["cad_sample"] = ctx.outputs.at("visible")["cloud"];
-  body["scan"] = std::move(scan_ref);
+  body["scan"] = {{"cloud", scan["cloud"]}};
   body["control_points"] = cps;
   // One state per control point, in their order: "visible", "outside_view", "out_of_range",
   // "occluded" or "shadowed" (cad-visible-response.schema.json).
