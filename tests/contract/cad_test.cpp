@@ -220,6 +220,120 @@ TEST_F(CadContract, PicksOnOuterFacesGiveAPathInBothModes) {
   }
 }
 
+// A stripe scan's mesh as the scan service writes it (ASCII here): a floor z = 0 (y ∈ [0, 40])
+// and a wall y = 0 (z ∈ [0, 40]) meeting at the corner line y = z = 0, both sampled as stripes
+// x = 0, 4, …, 40 with a point every 0.5 mm across them, the corner point once per stripe. Faces
+// only between the first two stripes at the far end of the floor (y ≥ 36), so that the file loads
+// as a mesh; every other vertex is in no triangle, as at a real scan's seam.
+std::string stripe_scan_ply() {
+  std::vector<std::array<double, 3>> v;
+  for (int s = 0; s <= 10; ++s) {
+    const double x = 4.0 * s;
+    v.push_back({x, 0, 0});
+    for (int k = 1; k <= 80; ++k) v.push_back({x, 0.5 * k, 0});  // floor
+    for (int k = 1; k <= 80; ++k) v.push_back({x, 0, 0.5 * k});  // wall
+  }
+  // Stripe s's floor point k is vertex 161·s + k: triangles between stripes 0 and 1 for k ≥ 72.
+  std::vector<std::array<int, 3>> f;
+  for (int k = 72; k < 80; ++k) {
+    f.push_back({k, 161 + k, 161 + k + 1});
+    f.push_back({k, 161 + k + 1, k + 1});
+  }
+  std::string out = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(v.size()) +
+                    "\nproperty float x\nproperty float y\nproperty float z\nelement face " + std::to_string(f.size()) +
+                    "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const auto& p : v) out += std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + "\n";
+  for (const auto& t : f) out += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
+  return out;
+}
+
+// Online picking on a scan (issue 15): rays aimed at the corner line miss the triangles, which lie
+// far from it, but meet the surface the points give, at the corner. By hand: the ray from
+// (x, 30, 30) along (0, −1, −1) passes through the corner point (x, 0, 0), so p2 = (x, 0, 0); the
+// points' box [0, 40]³ grown by 10 is left going back along (0, 1, 1) at y = z = 50, so
+// p1 = (x, 50, 50), and |p2 − origin| = 30√2.
+TEST_F(CadContract, PicksOnAScansPointsFindTheCornerTheTrianglesMiss) {
+  auto loaded = post("/v1/meshes?format=ply", stripe_scan_ply(), "application/octet-stream");
+  ASSERT_EQ(loaded.status, 201u) << loaded.body;
+  const auto summary = nlohmann::json::parse(loaded.body);
+  EXPECT_EQ(summary["triangles"], 16);
+  EXPECT_EQ(summary["vertices"], 18);  // loading keeps only what the triangles use: 9 + 9
+  const std::string id = summary["mesh_id"];
+  // Between stripes (x = 22, 14) and on one (x = 20).
+  const nlohmann::json rays = {ray({22, 30, 30}, {0, -1, -1}), ray({14, 30, 30}, {0, -2, -2}), ray({20, 30, 30}, {0, -1, -1})};
+
+  auto triangles = post("/v1/meshes/" + id + "/path", nlohmann::json{{"rays", rays}}.dump());
+  ASSERT_TRUE(is_problem(triangles, 422)) << triangles.body;
+  EXPECT_EQ(nlohmann::json::parse(triangles.body)["errors"][0]["pointer"], "/rays/0");
+  auto explicit_triangles = post("/v1/meshes/" + id + "/pick", nlohmann::json{{"rays", rays}, {"surface", "triangles"}}.dump());
+  ASSERT_EQ(explicit_triangles.status, 200u) << explicit_triangles.body;
+  for (const auto& h : nlohmann::json::parse(explicit_triangles.body)["hits"]) EXPECT_EQ(h, nlohmann::json({{"hit", false}}));
+
+  auto pick = post("/v1/meshes/" + id + "/pick", nlohmann::json{{"rays", rays}, {"surface", "points"}}.dump());
+  ASSERT_EQ(pick.status, 200u) << pick.body;
+  EXPECT_TRUE(matches_schema(pick.body, "cad-pick-response.schema.json"));
+  const auto hits = nlohmann::json::parse(pick.body)["hits"];
+  ASSERT_EQ(hits.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double x = rays[k]["origin"][0].get<double>();
+    ASSERT_EQ(hits[k]["hit"], true) << k;
+    expect_point(hits[k]["p2"], x, 0, 0, 0.05);  // on the corner line, to 0.05 mm
+    expect_point(hits[k]["p1"], x, 50, 50, 0.05);
+    EXPECT_NEAR(hits[k]["distance"].get<double>(), 30 * std::sqrt(2.0), 0.05);
+    // The normal of the plane the ray crossed at the corner (the wall's or the floor's), or, where
+    // both planes were fitted, their bisector: facing the ray's origin either way.
+    const double ny = hits[k]["normal"][1].get<double>(), nz = hits[k]["normal"][2].get<double>(), r = std::sqrt(0.5);
+    EXPECT_NEAR(hits[k]["normal"][0].get<double>(), 0, 1e-6);
+    EXPECT_TRUE((std::abs(ny - 1) < 0.01 && std::abs(nz) < 0.01) || (std::abs(ny) < 0.01 && std::abs(nz - 1) < 0.01) ||
+                (std::abs(ny - r) < 0.01 && std::abs(nz - r) < 0.01))
+        << hits[k]["normal"];
+  }
+
+  // The path on the points: weld points on the corner, u along the ray (50√2 long).
+  auto path = post("/v1/meshes/" + id + "/path", nlohmann::json{{"rays", rays}, {"surface", "points"}}.dump());
+  ASSERT_EQ(path.status, 200u) << path.body;
+  EXPECT_TRUE(matches_schema(path.body, "cad-path-response.schema.json"));
+  const auto cps = nlohmann::json::parse(path.body)["control_points"];
+  ASSERT_EQ(cps.size(), 3u);
+  expect_point(cps[0]["weld"]["position"], 22, 0, 0, 0.05);
+  expect_point(cps[1]["u"], 0, -50, -50, 0.1);
+  // A ray that passes the points by is a miss on them too, with its pointer and why.
+  auto miss = post("/v1/meshes/" + id + "/path",
+                   nlohmann::json{{"rays", {rays[0], ray({100, 30, 30}, {0, -1, -1})}}, {"surface", "points"}}.dump());
+  ASSERT_TRUE(is_problem(miss, 422)) << miss.body;
+  const auto problem = nlohmann::json::parse(miss.body);
+  EXPECT_EQ(problem["errors"][0]["pointer"], "/rays/1");
+  EXPECT_NE(problem["errors"][0]["message"].get<std::string>().find("points"), std::string::npos) << miss.body;
+  auto bad = post("/v1/meshes/" + id + "/pick", nlohmann::json{{"rays", rays}, {"surface", "cloud"}}.dump());
+  ASSERT_TRUE(is_problem(bad, 422));
+  EXPECT_EQ(nlohmann::json::parse(bad.body)["errors"][0]["pointer"], "/surface");
+}
+
+// The points are the file's, placed as the mesh is: the same scan placed 100 mm along x picks
+// its corner at x + 100. They count against --max-triangles: 11 stripes of 161 points = 1771.
+TEST_F(CadContract, PointsPicksFollowThePlacementAndTheirLimit) {
+  start({"--max-triangles", "1000"});
+  const std::string ply = stripe_scan_ply();
+  ASSERT_EQ(post("/v1/meshes?format=ply", ply, "application/octet-stream").status, 201u);
+  const nlohmann::json placed = {{"artifact", "sha256:" + artifacts::sha256_hex(ply)}, {"format", "ply"},
+                                 {"pose", {{"position", {100, 0, 0}}, {"quaternion", {1, 0, 0, 0}}}}};
+  auto loaded = post("/v1/meshes", placed.dump());
+  ASSERT_EQ(loaded.status, 201u) << loaded.body;
+  const std::string id = nlohmann::json::parse(loaded.body)["mesh_id"];
+  const nlohmann::json body = {{"rays", {ray({122, 30, 30}, {0, -1, -1})}}, {"surface", "points"}};
+  auto refused = post("/v1/meshes/" + id + "/pick", body.dump());
+  ASSERT_TRUE(is_problem(refused, 413)) << refused.body;
+  EXPECT_NE(refused.body.find("1771 points"), std::string::npos) << refused.body;
+  EXPECT_EQ(post("/v1/meshes/" + id + "/pick", nlohmann::json{{"rays", body["rays"]}}.dump()).status, 200u);  // triangles: 16
+
+  start({"--max-triangles", "1771"});
+  ASSERT_EQ(post("/v1/meshes?format=ply", ply, "application/octet-stream").status, 201u);
+  ASSERT_EQ(post("/v1/meshes", placed.dump()).status, 201u);
+  auto pick = post("/v1/meshes/" + id + "/pick", body.dump());
+  ASSERT_EQ(pick.status, 200u) << pick.body;
+  expect_point(nlohmann::json::parse(pick.body)["hits"][0]["p2"], 122, 0, 0, 0.05);
+}
+
 TEST_F(CadContract, PathFramesFollowTheMethod) {
   const std::string id = load(kCube);
   nlohmann::json body = {{"points", {{{"p1", {2, 5, 30}}, {"p2", {2, 5, 10}}}, {{"p1", {8, 5, 30}}, {"p2", {8, 5, 10}}}}}};

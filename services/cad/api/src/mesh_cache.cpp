@@ -1,11 +1,15 @@
 #include "mesh_cache.hpp"
 
+#include <atomic>
+
 #include <nlohmann/json.hpp>
 
 #include "cad_problems.hpp"
 #include "seampath/artifacts/error_status.hpp"
+#include "seampath/cloud/cloud_io.hpp"
 #include "seampath/geometry_json/json_codec.hpp"
 #include "seampath/http/problem.hpp"
+#include "seampath/raycast/ray_batches.hpp"
 
 namespace seampath::cad_api {
 
@@ -61,7 +65,7 @@ tl::expected<std::shared_ptr<const CachedMesh>, http::Response> MeshCache::build
     if (!pose) return tl::make_unexpected(pose.error());
     loaded->mesh = geom::transformed(std::move(loaded->mesh), *pose);
   }
-  auto mesh = std::make_shared<CachedMesh>(CachedMesh{key, std::move(*loaded), nullptr});
+  auto mesh = std::shared_ptr<CachedMesh>(new CachedMesh{key, std::move(*loaded), nullptr, {}, nullptr});
   mesh->scene = std::make_unique<raycast::RayScene>(mesh->loaded.mesh);
   return std::shared_ptr<const CachedMesh>(std::move(mesh));
 }
@@ -76,9 +80,66 @@ tl::expected<Eigen::Isometry3d, http::Response> MeshCache::placement_of(const ar
 }
 
 namespace {
-// Vertices, indices, normals and Embree's BVH: about 150 bytes per triangle.
-std::size_t cost_of(const CachedMesh& m) { return 150 * m.loaded.mesh.triangles.size() + 1024; }
+// Vertices, indices, normals and Embree's BVH: about 150 bytes per triangle; a point surface's
+// points and k-d tree about 64 bytes per point.
+std::size_t cost_of(const CachedMesh& m, std::size_t points = 0) {
+  return 150 * m.loaded.mesh.triangles.size() + 64 * points + 1024;
+}
 }  // namespace
+
+tl::expected<std::shared_ptr<const PointSurface>, http::Response> MeshCache::points_of(
+    const std::shared_ptr<const CachedMesh>& mesh) {
+  std::shared_ptr<const PointSurface> built;
+  {
+    std::lock_guard lock(mesh->points_mutex);  // one build per entry; other meshes are not held up
+    if (mesh->points) return mesh->points;
+    std::vector<geom::Vec3> points = mesh->loaded.mesh.vertices;
+    auto blob = artifacts_.get(mesh->key.artifact);
+    if (!blob) return tl::make_unexpected(artifacts::problem_for(blob.error()));
+    if (cloud::detect_format(blob->bytes) == cloud::CloudFormat::ply) {
+      // assimp keeps only the vertices its faces use: read the vertex element itself.
+      auto read = cloud::read_cloud(blob->bytes, cloud::CloudFormat::ply, geom::mm_per_unit(mesh->key.units));
+      if (read && read->cloud.points.size() >= points.size()) {
+        points = std::move(read->cloud.points);
+        if (mesh->key.placement) {
+          auto pose = placement_of(*mesh->key.placement);
+          if (!pose) return tl::make_unexpected(pose.error());
+          for (auto& p : points) p = *pose * p;
+        }
+      }
+    }
+    if (points.size() > limits_.max_triangles) {
+      const std::string message = std::to_string(points.size()) + " points exceed the limit of " +
+                                  std::to_string(limits_.max_triangles) + " (--max-triangles) for picking on points";
+      return tl::make_unexpected(http::problem_response(413, message));
+    }
+    geom::Aabb bounds;
+    for (const auto& p : points) bounds.extend(p);
+    // Each point's normal: the face normal of the mesh's triangle closest to it (its own for a
+    // vertex of the mesh, a neighbour's for one in no triangle). The probe then fits planes from
+    // (point, normal) hypotheses, which are surface normals; from three points it may fit one
+    // stripe's light plane instead (its points are coplanar and span an area): on the sample
+    // cell's scan that put the middle seam pick 7.3 mm before the corner.
+    std::vector<geom::Vec3> normals(points.size());
+    std::atomic<bool> complete{true};
+    const double reach = bounds.extent().norm() + 1;
+    raycast::parallel_ray_chunks(points.size(), 0, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const auto c = mesh->scene->closest_point(points[i], reach);
+        if (c) normals[i] = mesh->loaded.mesh.face_normals[c->triangle];
+        else complete = false;
+      }
+    });
+    if (!complete) normals.clear();  // all or none: then three-point hypotheses
+    const std::size_t n = points.size();
+    built = std::make_shared<const PointSurface>(
+        PointSurface{cloud::PointProbe(std::move(points), std::move(normals)), bounds, n});
+    mesh->points = built;
+  }
+  // The same entry again, now with the points in its cost (evicting others if need be).
+  if (cache_.get(mesh->key.id()) == mesh) cache_.put(mesh->key.id(), mesh, cost_of(*mesh, built->points));
+  return built;
+}
 
 tl::expected<std::shared_ptr<const CachedMesh>, http::Response> MeshCache::put(const MeshKey& key,
                                                                                std::string_view bytes) {

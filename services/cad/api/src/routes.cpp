@@ -26,6 +26,10 @@ class CadService {
 
  private:
   tl::expected<std::shared_ptr<const CachedMesh>, http::Response> mesh_of(const http::Request& req);
+  // Picks on the mesh's triangles (surface "triangles") or on the surface its points give ("points").
+  tl::expected<std::vector<cad::Pick>, http::Response> picks_on(const std::shared_ptr<const CachedMesh>& mesh,
+                                                                const std::vector<raycast::Ray>& rays, bool on_points,
+                                                                double clearance_mm);
   tl::expected<MeshKey, http::Response> key_from_raw(const http::Request& req, std::string_view media_type);
   artifacts::ArtifactClient& artifacts_;
   MeshCache cache_;
@@ -119,6 +123,18 @@ tl::expected<std::shared_ptr<const CachedMesh>, http::Response> CadService::mesh
   return mesh;
 }
 
+tl::expected<std::vector<cad::Pick>, http::Response> CadService::picks_on(const std::shared_ptr<const CachedMesh>& mesh,
+                                                                          const std::vector<raycast::Ray>& rays,
+                                                                          bool on_points, double clearance_mm) {
+  if (!on_points) return cad::pick(*mesh->scene, mesh->loaded.mesh, rays, 0, clearance_mm);
+  auto points = cache_.points_of(mesh);
+  if (!points) return tl::make_unexpected(points.error());
+  // The probe marches the ray in millimetres: unit directions (p1, p2 do not depend on the length).
+  std::vector<raycast::Ray> unit(rays);
+  for (auto& r : unit) r.direction.normalize();
+  return cad::pick_on_points((*points)->probe, (*points)->bounds, unit, clearance_mm);
+}
+
 http::Response CadService::summary(http::Request& req) {
   auto mesh = mesh_of(req);
   return mesh ? service::json_ok(200, encode_summary(**mesh)) : mesh.error();
@@ -129,7 +145,8 @@ http::Response CadService::pick(http::Request& req) {
   // skips the JSON parse and schema walk that dominate a 10,000-ray JSON request.
   const bool binary = req.headers.get("content-type") == kBinaryRaysMediaType;
   tl::expected<std::vector<raycast::Ray>, http::Response> rays;
-  double clearance_mm = cad::kDefaultClearanceMm;  // a binary body takes the default
+  double clearance_mm = cad::kDefaultClearanceMm;  // a binary body takes the defaults
+  bool on_points = false;
   if (binary) {
     rays = decode_binary_rays(req.body, kMaxPickRays);
   } else {
@@ -137,12 +154,14 @@ http::Response CadService::pick(http::Request& req) {
     if (!body) return body.error();
     rays = decode_rays((*body)["rays"], "/rays");
     clearance_mm = body->value("clearance_mm", clearance_mm);  // schema: positive, bounded
+    on_points = body->value("surface", "triangles") == "points";
   }
   if (!rays) return rays.error();
   auto mesh = mesh_of(req);
   if (!mesh) return mesh.error();
-  const auto picks = cad::pick(*(*mesh)->scene, (*mesh)->loaded.mesh, *rays, 0, clearance_mm);
-  return http::json_response(200, encode_picks(picks));
+  auto picks = picks_on(*mesh, *rays, on_points, clearance_mm);
+  if (!picks) return picks.error();
+  return http::json_response(200, encode_picks(*picks));
 }
 
 http::Response CadService::path(http::Request& req) {
@@ -157,10 +176,14 @@ http::Response CadService::path(http::Request& req) {
     auto rays = decode_rays((*body)["rays"], "/rays");
     if (!rays) return rays.error();
     const double clearance_mm = approach.value("clearance_mm", cad::kDefaultClearanceMm);  // schema: positive
-    const auto picks = cad::pick(*(*mesh)->scene, (*mesh)->loaded.mesh, *rays, 0, clearance_mm);
-    for (std::size_t i = 0; i < picks.size(); ++i) {
-      if (!picks[i].hit) return field_problem("/rays/" + std::to_string(i), "the ray misses the mesh");
-      points.push_back({picks[i].p1, picks[i].p2});
+    const bool on_points = body->value("surface", "triangles") == "points";
+    auto picks = picks_on(*mesh, *rays, on_points, clearance_mm);
+    if (!picks) return picks.error();
+    for (std::size_t i = 0; i < picks->size(); ++i) {
+      if (!(*picks)[i].hit)
+        return field_problem("/rays/" + std::to_string(i),
+                             on_points ? "the ray meets no surface of the mesh's points" : "the ray misses the mesh");
+      points.push_back({(*picks)[i].p1, (*picks)[i].p2});
     }
   } else {
     for (std::size_t i = 0; i < (*body)["points"].size(); ++i) {
