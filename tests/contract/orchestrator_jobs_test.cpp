@@ -49,6 +49,7 @@ TEST_F(OrchestratorJobs, JobRunsToSucceededWithTheResultOfDesignSection5) {
   EXPECT_EQ(cell_.cad.last("/v1/meshes"), request["cad"]);
   EXPECT_TRUE(matches_schema(cell_.cad.last("/v1/meshes").dump(), "cad-mesh-request.schema.json"));
   EXPECT_EQ(cell_.cad.last("/v1/meshes/{id}/path")["rays"], request["path"]["rays"]);
+  EXPECT_FALSE(cell_.cad.last("/v1/meshes/{id}/path").contains("surface"));  // the CAD's triangles
   EXPECT_TRUE(matches_schema(cell_.cad.last("/v1/meshes/{id}/path").dump(), "cad-path-request.schema.json"));
   const auto visible = cell_.cad.last("/v1/meshes/{id}/visible");
   EXPECT_TRUE(matches_schema(visible.dump(), "cad-visible-request.schema.json"));
@@ -109,7 +110,7 @@ TEST_F(OrchestratorJobs, SeveralScansAreMergedAndOnlineModePicksOnTheScan) {
   auto j = wait_final(submit_ok(request));
   EXPECT_EQ(j["state"], "succeeded");
   EXPECT_EQ(cell_.scan.last("/v1/scans/merge")["patches"].size(), 2u);
-  EXPECT_EQ(cell_.registration.last("/v1/verify")["scan"], nlohmann::json({{"cloud", fake_id('4')}}));  // merged: no mesh
+  EXPECT_EQ(cell_.registration.last("/v1/verify")["scan"], nlohmann::json({{"cloud", fake_id('4')}}));  // the merged cloud
 
   request.erase("cad");
   auto online = wait_final(submit_ok(request));
@@ -118,6 +119,14 @@ TEST_F(OrchestratorJobs, SeveralScansAreMergedAndOnlineModePicksOnTheScan) {
   EXPECT_EQ(step(online, "load_scan_mesh")["state"], "succeeded");
   EXPECT_EQ(cell_.cad.last("/v1/meshes")["artifact"], fake_id('3'));  // the scanned mesh
   EXPECT_EQ(step(online, "verify"), nullptr);
+  // Picked on the scan's points (a stripe mesh has no triangles at the seam), unless the job says.
+  const auto picked = cell_.cad.last("/v1/meshes/{id}/path");
+  EXPECT_EQ(picked["surface"], "points");
+  EXPECT_EQ(picked["rays"], request["path"]["rays"]);
+  EXPECT_TRUE(matches_schema(picked.dump(), "cad-path-request.schema.json"));
+  request["path"]["surface"] = "triangles";
+  EXPECT_EQ(wait_final(submit_ok(request))["state"], "succeeded");
+  EXPECT_EQ(cell_.cad.last("/v1/meshes/{id}/path")["surface"], "triangles");
 }
 
 TEST_F(OrchestratorJobs, InvalidRequestsAreRefusedWithPointers) {

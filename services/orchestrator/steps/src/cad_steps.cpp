@@ -34,7 +34,11 @@ StepOutcome load_scan_mesh(const Service& cad, const StepContext& ctx) {
 StepOutcome make_path(const Service& cad, const StepContext& ctx) {
   const std::string id = mesh_id(ctx);
   if (id.empty()) return tl::make_unexpected(input_failure("cad", "no mesh_id from the mesh step"));
-  return call_json(cad, "/v1/meshes/" + id + "/path", ctx.request["path"]);
+  nlohmann::json body = ctx.request["path"];
+  // Online mode picks on a stripe scan's mesh, which has no triangles between the stripes or at
+  // the seam's corner, where the rays are aimed: pick on its points unless the job says otherwise.
+  if (orchestrator::is_online(ctx.request) && !body.contains("surface")) body["surface"] = "points";
+  return call_json(cad, "/v1/meshes/" + id + "/path", body);
 }
 
 StepOutcome visible(const Service& cad, const StepContext& ctx) {
