@@ -110,7 +110,12 @@ TEST_F(OrchestratorJobs, SeveralScansAreMergedAndOnlineModePicksOnTheScan) {
   auto j = wait_final(submit_ok(request));
   EXPECT_EQ(j["state"], "succeeded");
   EXPECT_EQ(cell_.scan.last("/v1/scans/merge")["patches"].size(), 2u);
+  EXPECT_EQ(cell_.scan.last("/v1/scans/merge")["voxel_mm"], 0);  // every view's points kept
   EXPECT_EQ(cell_.registration.last("/v1/verify")["scan"], nlohmann::json({{"cloud", fake_id('4')}}));  // the merged cloud
+  auto gridded = request;
+  gridded["merge"] = {{"voxel_mm", 2}};  // the job's own grid wins
+  EXPECT_EQ(wait_final(submit_ok(gridded))["state"], "succeeded");
+  EXPECT_EQ(cell_.scan.last("/v1/scans/merge")["voxel_mm"], 2);
 
   request.erase("cad");
   auto online = wait_final(submit_ok(request));

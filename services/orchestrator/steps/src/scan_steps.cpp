@@ -20,6 +20,11 @@ StepOutcome merge(const Service& service, const StepContext& ctx) {
     patches.push_back({{"cloud", out->second["cloud"]}, {"format", "ply"}});
   }
   nlohmann::json body = ctx.request.value("merge", nlohmann::json::object());
+  // Every view's points as measured, unless the job asks for a voxel grid: averaging on the
+  // route's default 1 mm grid mixes the two faces' points at a seam's corner where views
+  // overlap, and two views came out worse than either alone (sample cell: 0.15 mm from the
+  // true seam, against 0.01–0.02 mm for each view and for the two with every point kept).
+  if (!body.contains("voxel_mm")) body["voxel_mm"] = 0;
   body["patches"] = std::move(patches);
   return call_json(service, "/v1/scans/merge", body);
 }
