@@ -112,6 +112,11 @@ TEST_F(OrchestratorJobs, SeveralScansAreMergedAndOnlineModePicksOnTheScan) {
   EXPECT_EQ(cell_.scan.last("/v1/scans/merge")["patches"].size(), 2u);
   EXPECT_EQ(cell_.scan.last("/v1/scans/merge")["voxel_mm"], 0);  // every view's points kept
   EXPECT_EQ(cell_.registration.last("/v1/verify")["scan"], nlohmann::json({{"cloud", fake_id('4')}}));  // the merged cloud
+  // The union of both scanners' views: the second as more_views, the states on to verify.
+  const auto visible = cell_.cad.last("/v1/meshes/{id}/visible");
+  ASSERT_EQ(visible["more_views"].size(), 1u) << visible.dump();
+  EXPECT_EQ(visible["more_views"][0]["view"], visible["view"]);  // the same scan twice, the same camera
+  EXPECT_EQ(cell_.registration.last("/v1/verify")["control_point_visibility"], nlohmann::json({"visible", "occluded"}));
   auto gridded = request;
   gridded["merge"] = {{"voxel_mm", 2}};  // the job's own grid wins
   EXPECT_EQ(wait_final(submit_ok(gridded))["state"], "succeeded");

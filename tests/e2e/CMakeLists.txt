@@ -31,3 +31,12 @@ set_tests_properties(sample_job_e2e PROPERTIES LABELS e2e TIMEOUT 300
 add_test(NAME jobs_e2e
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/jobs_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(jobs_e2e PROPERTIES LABELS e2e TIMEOUT 600)
+
+# What the view sweep (tests/sweep) does in the core, through the job API on the five real
+# services: an online job on the sample cell's stripe image picks on the scan's points (p2 within
+# 0.2 mm of the true seam), and a job with a second scan from a turned pose sees the CAD from both
+# scanners and is as accurate as the one-scan job (within 0.05 mm). Needs the service binaries
+# and tools/workpiece of this build tree.
+add_test(NAME job_views_e2e
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/job_views_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(job_views_e2e PROPERTIES LABELS e2e TIMEOUT 120)
