@@ -9,6 +9,7 @@
 #include "seampath/cloud/ply_writer.hpp"
 #include "seampath/http/problem.hpp"
 #include "seampath/imaging/png.hpp"
+#include "seampath/raycast/ray_batches.hpp"
 #include "seampath/service/json_request.hpp"
 
 namespace seampath::cad_api {
@@ -132,7 +133,14 @@ tl::expected<std::vector<cad::Pick>, http::Response> CadService::picks_on(const 
   // The probe marches the ray in millimetres: unit directions (p1, p2 do not depend on the length).
   std::vector<raycast::Ray> unit(rays);
   for (auto& r : unit) r.direction.normalize();
-  return cad::pick_on_points((*points)->probe, (*points)->bounds, unit, clearance_mm);
+  // The probe is read-only: chunks of rays on the worker threads (about 50 µs a ray on one).
+  std::vector<cad::Pick> picks(unit.size());
+  const std::span<const raycast::Ray> all(unit);
+  raycast::parallel_ray_chunks(unit.size(), 0, [&](std::size_t begin, std::size_t end) {
+    const auto part = cad::pick_on_points((*points)->probe, (*points)->bounds, all.subspan(begin, end - begin), clearance_mm);
+    std::copy(part.begin(), part.end(), picks.begin() + static_cast<std::ptrdiff_t>(begin));
+  });
+  return picks;
 }
 
 http::Response CadService::summary(http::Request& req) {
