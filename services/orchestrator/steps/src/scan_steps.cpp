@@ -20,8 +20,11 @@ StepOutcome merge(const Service& service, const StepContext& ctx) {
     patches.push_back({{"cloud", out->second["cloud"]}, {"format", "ply"}});
   }
   nlohmann::json body = ctx.request.value("merge", nlohmann::json::object());
-  // Decoded stripe images are merged as they are: voxel averaging across views would blur each
-  // view's seam corners (issue 15: more views must not be less accurate than the best one).
+  // Decoded stripe images are merged with every view's points as measured, unless the job asks
+  // for a voxel grid: the route's default 1 mm averaging mixes the two faces' points at a seam's
+  // corner where views overlap, and two views came out worse than either alone (sample cell:
+  // 0.15 mm from the true seam, against 0.01–0.02 mm for each view and for both with every point
+  // kept). Dense clouds (a LiDAR) keep the route's default.
   bool images = true;
   for (const auto& s : ctx.request["scans"]) images = images && s.contains("image");
   if (images && !body.contains("voxel_mm")) body["voxel_mm"] = 0;
