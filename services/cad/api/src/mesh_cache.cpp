@@ -1,15 +1,14 @@
 #include "mesh_cache.hpp"
 
-#include <atomic>
 
 #include <nlohmann/json.hpp>
 
 #include "cad_problems.hpp"
 #include "seampath/artifacts/error_status.hpp"
+#include "seampath/cad/picking.hpp"
 #include "seampath/cloud/cloud_io.hpp"
 #include "seampath/geometry_json/json_codec.hpp"
 #include "seampath/http/problem.hpp"
-#include "seampath/raycast/ray_batches.hpp"
 
 namespace seampath::cad_api {
 
@@ -115,25 +114,9 @@ tl::expected<std::shared_ptr<const PointSurface>, http::Response> MeshCache::poi
     }
     geom::Aabb bounds;
     for (const auto& p : points) bounds.extend(p);
-    // Each point's normal: the face normal of the mesh's triangle closest to it (its own for a
-    // vertex of the mesh, a neighbour's for one in no triangle). The probe then fits planes from
-    // (point, normal) hypotheses, which are surface normals; from three points it may fit one
-    // stripe's light plane instead (its points are coplanar and span an area): on the sample
-    // cell's scan that put the middle seam pick 7.3 mm before the corner.
-    std::vector<geom::Vec3> normals(points.size());
-    std::atomic<bool> complete{true};
-    const double reach = bounds.extent().norm() + 1;
-    raycast::parallel_ray_chunks(points.size(), 0, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) {
-        const auto c = mesh->scene->closest_point(points[i], reach);
-        if (c) normals[i] = mesh->loaded.mesh.face_normals[c->triangle];
-        else complete = false;
-      }
-    });
-    if (!complete) normals.clear();  // all or none: then three-point hypotheses
     const std::size_t n = points.size();
     built = std::make_shared<const PointSurface>(
-        PointSurface{cloud::PointProbe(std::move(points), std::move(normals)), bounds, n});
+        PointSurface{cad::scan_probe(*mesh->scene, mesh->loaded.mesh, std::move(points)), bounds, n});
     mesh->points = built;
   }
   // The same entry again, now with the points in its cost (evicting others if need be).

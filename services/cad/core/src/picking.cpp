@@ -4,6 +4,7 @@
 #include "seampath/cad/picking.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -103,16 +104,25 @@ std::vector<Pick> pick(const raycast::RayScene& scene, const geom::TriangleMesh&
   return picks;
 }
 
-cloud::PointProbe scan_probe(const geom::TriangleMesh& mesh) {
-  std::vector<Vec3> normals(mesh.vertices.size(), Vec3::Zero());
-  for (const auto& t : mesh.triangles) {
-    const Vec3& a = mesh.vertices[static_cast<std::size_t>(t[0])];
-    const Vec3 n = (mesh.vertices[static_cast<std::size_t>(t[1])] - a).cross(mesh.vertices[static_cast<std::size_t>(t[2])] - a);
-    if (!n.allFinite()) continue;
-    for (int k = 0; k < 3; ++k) normals[static_cast<std::size_t>(t[k])] += n;  // |n| = 2 × area
-  }
-  for (Vec3& n : normals) n = n.norm() > 0 ? n.normalized() : Vec3::Zero();
-  return cloud::PointProbe(mesh.vertices, std::move(normals));
+cloud::PointProbe scan_probe(const raycast::RayScene& scene, const geom::TriangleMesh& mesh,
+                             std::vector<geom::Vec3> points) {
+  geom::Aabb bounds;
+  for (const auto& p : points) bounds.extend(p);
+  std::vector<Vec3> normals(points.size());
+  std::atomic<bool> complete{true};
+  const double reach = bounds.extent().norm() + 1;
+  const std::vector<Vec3> computed =
+      mesh.face_normals.size() == mesh.triangles.size() ? std::vector<Vec3>{} : geom::compute_face_normals(mesh);
+  const std::vector<Vec3>& faces = computed.empty() ? mesh.face_normals : computed;
+  raycast::parallel_ray_chunks(points.size(), 0, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const auto c = scene.closest_point(points[i], reach);
+      if (c) normals[i] = faces[c->triangle];
+      else complete = false;
+    }
+  });
+  if (!complete) normals.clear();  // all or none
+  return cloud::PointProbe(std::move(points), std::move(normals));
 }
 
 std::vector<Pick> pick_on_points(const cloud::PointProbe& probe, const geom::Aabb& bounds,

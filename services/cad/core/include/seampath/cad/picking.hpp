@@ -45,10 +45,15 @@ std::vector<Pick> pick(const raycast::RayScene& scene, const geom::TriangleMesh&
 // so that a pick lands where meshing left no triangles, as at a fillet's corner between stripes.
 // p1 as pick()'s, from `bounds` (the scan's box) grown by the clearance. normal: the fitted
 // plane's (a seam: the planes' bisector), facing the ray's origin; triangle, u, v: 0.
-// The probe pick_on_points needs over a scanned mesh: its vertices, each with the area-weighted
-// mean of its triangles' normals (zero where it has none: a stripe point that meshing left
-// alone), which tell a surface from a stripe's light plane (cloud::probe_line).
-cloud::PointProbe scan_probe(const geom::TriangleMesh& mesh);
+// The probe pick_on_points needs over a scanned mesh: `points` (its vertices, also those no
+// triangle uses; the caller reads them from the file), each with the face normal of the mesh's
+// triangle closest to it (`scene` built from `mesh`, which has face normals). The probe fits
+// planes from (point, normal) hypotheses, which are surface normals; from three points it may
+// fit one stripe's light plane instead (its points are coplanar and span an area): on the sample
+// cell's scan that put the middle seam pick 7.3 mm before the corner. Without a triangle within
+// reach of some point: no normals at all (three-point hypotheses).
+cloud::PointProbe scan_probe(const raycast::RayScene& scene, const geom::TriangleMesh& mesh,
+                             std::vector<geom::Vec3> points);
 
 std::vector<Pick> pick_on_points(const cloud::PointProbe& probe, const geom::Aabb& bounds,
                                  std::span<const raycast::Ray> rays, double clearance_mm = kDefaultClearanceMm);
