@@ -16,6 +16,7 @@ using geom::Vec3;
 
 constexpr int kMaxPlanes = 4;
 constexpr std::size_t kHypotheses = 48;  // plane hypotheses per extraction
+constexpr double kMinToleranceMm = 0.2;  // the narrowest inlier band of a plane
 constexpr std::size_t kTries = 8;         // hypotheses refined per extraction, best first
 constexpr int kRefinements = 2;          // PCA refits on the inliers
 constexpr double kAgreeCos = 0.866;
@@ -43,11 +44,14 @@ std::size_t count_inliers(const Local& s, const std::vector<std::uint32_t>& pool
 // PCA of the pool points within tol of (c, n), repeated. The inliers must span an area, not a
 // line: one stripe alone leaves the plane's tilt about it unknown (its RMS spread across its
 // main axis must reach min_spread_mm).
+// The inlier band follows the plane's own noise: 3 × the RMS distance of its inliers, between
+// kMinToleranceMm and tol (a clean scan keeps a tight band, a noisy one its points).
 bool refine(const Local& s, const std::vector<std::uint32_t>& pool, double tol, double min_spread, Plane& pl) {
+  double band = tol;
   for (int round = 0; round <= kRefinements; ++round) {
     pl.inliers.clear();
     for (const std::uint32_t i : pool)
-      if (std::abs(pl.normal.dot(s.q[i] - pl.centre)) <= tol) pl.inliers.push_back(i);
+      if (std::abs(pl.normal.dot(s.q[i] - pl.centre)) <= band) pl.inliers.push_back(i);
     if (pl.inliers.size() < 3) return false;
     Vec3 mean = Vec3::Zero();
     for (const std::uint32_t i : pl.inliers) mean += s.q[i];
@@ -57,6 +61,7 @@ bool refine(const Local& s, const std::vector<std::uint32_t>& pool, double tol, 
     cov /= static_cast<double>(pl.inliers.size());
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
     if (!(eig.eigenvalues()(1) >= min_spread * min_spread)) return false;
+    if (round < kRefinements) band = std::clamp(3 * std::sqrt(std::max(eig.eigenvalues()(0), 0.0)), kMinToleranceMm, tol);
     if (round == kRefinements) {
       // One stripe's points are coplanar too, on the projector's light plane, and where the
       // stripe bends over a corner they span an area: a surface's points face along its normal,

@@ -23,7 +23,7 @@ namespace seampath::cloud {
 struct LineProbeOptions {
   double radius_mm = 3;            // first radius of the cylinder about the line …
   double max_radius_mm = 24;       // … doubled up to this while no surface is found (sparse stripes)
-  double plane_tolerance_mm = 0.3; // a point this close to a plane is one of its inliers
+  double plane_tolerance_mm = 0.3; // a point this close to a plane is one of its inliers (at most: the band narrows to 3 × the plane's RMS, ≥ 0.2 mm)
   std::size_t min_plane_points = 6;
   // A plane's inliers must span an area, not one stripe's line: their RMS spread across their
   // main axis at least min_spread_mm and min_spread_ratio × the cylinder's radius.
