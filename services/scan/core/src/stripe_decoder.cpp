@@ -27,6 +27,19 @@ struct Segment {
   bool start_joined = false, end_joined = false;
 };
 
+// candidate_indices(c, v) with its constants folded: the linker asks it for every centre.
+struct Candidates {
+  double lo0, hi0, slope;  // n_lo = lo0 − v·slope, n_hi = hi0 − v·slope
+  int n_min, n_max;
+  explicit Candidates(const Calibration& c)
+      : lo0(c.Dp * c.Ds / (c.W * c.depth_range_mm[1])), hi0(c.Dp * c.Ds / (c.W * c.depth_range_mm[0])),
+        slope(c.Dp * c.P / c.W), n_min(c.n_min), n_max(c.n_max) {}
+  [[nodiscard]] std::pair<int, int> at(double v) const {
+    return {std::max(n_min, static_cast<int>(std::ceil(lo0 - v * slope - 1e-9))),
+            std::min(n_max, static_cast<int>(std::floor(hi0 - v * slope + 1e-9)))};
+  }
+};
+
 int find_root(std::vector<int>& parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
   return i;
@@ -46,6 +59,7 @@ std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration&
   // and that one's nearest in this column is this centre iff neither of this centre's sorted
   // neighbours is nearer to it.
   std::vector<int> mutual;  // per centre of this column: its mutual nearest in the previous, or −1
+  const Candidates candidates(c);
   auto mutual_nearest = [&](int col) {
     const int a0 = cc.col_begin[col], a1 = cc.col_begin[col + 1], b0 = cc.col_begin[col - 1], b1 = cc.col_begin[col];
     mutual.assign(std::size_t(a1 - a0), -1);
@@ -109,7 +123,7 @@ std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration&
       }
       // A stripe that runs out of the working depth range (or across most of it) would leave its
       // segment no index at all: it goes on as a new segment, decoded where its own rows allow.
-      const auto [cand_lo, cand_hi] = candidate_indices(c, ce.row - c.v0);
+      const auto [cand_lo, cand_hi] = candidates.at(ce.row - c.v0);
       if (ce.seg >= 0) {
         const Segment& s = segs[std::size_t(ce.seg)];
         if (std::max(s.lo, cand_lo) > std::min(s.hi, cand_hi)) ce.seg = -1, kink_from = -1;
