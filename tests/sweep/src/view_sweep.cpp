@@ -5,8 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <random>
-#include <cstdio>
-#include <cstdlib>
 
 #include "seampath/cad/picking.hpp"
 #include "seampath/cad/point_visibility.hpp"
@@ -135,13 +133,6 @@ CaseOutcome run_case(const SweepCase& sc) {
     so.noise_sigma = sc.noise_sigma, so.seed = sc.seed * 31 + v, so.threads = 0;
     so.T_S_mesh = T_base_S.back().inverse() * T_true;
     const scan::SimulatedScan sim = scan::simulate(real.mesh, calib, so);
-    if (std::getenv("SWEEP_DEBUG")) {
-      std::size_t hit = 0, lit = 0;
-      double dmin = 1e9, dmax = 0;
-      for (std::size_t i = 0; i < sim.depth.size(); ++i)
-        if (std::isfinite(sim.depth[i])) ++hit, lit += sim.lit[i], dmin = std::min(dmin, sim.depth[i]), dmax = std::max(dmax, sim.depth[i]);
-      std::printf("      view %zu: %zu pixels hit, %zu lit, depth %.1f–%.1f\n", v, hit, lit, dmin, dmax);
-    }
     const auto t0 = Clock::now();
     auto dec = scan::decode(scan::GreyImage::from_u8(sim.width, sim.height, sim.image), calib);
     out.job_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -150,20 +141,6 @@ CaseOutcome run_case(const SweepCase& sc) {
       decoded.emplace_back();
       continue;
     }
-    if (std::getenv("SWEEP_DEBUG")) {
-      std::size_t bad = 0, n = 0;
-      double sum = 0;
-      for (const auto& p : dec->points) {
-        const double truth = scan::true_depth_at(sim, p.row, p.col, 2.0);
-        if (!std::isfinite(truth)) continue;
-        const double e = std::abs((calib.Dp - p.p_S.x()) - truth);
-        ++n, sum += e, bad += e > 1;
-      }
-      std::printf("      decode error: mean %.3f mm over %zu, %zu beyond 1 mm\n", n ? sum / n : 0.0, n, bad);
-    }
-    if (std::getenv("SWEEP_DEBUG"))
-      std::printf("      decode: %zu points, %d stripes, %d segments rejected (%d centres), %d empty columns\n",
-                  dec->points.size(), dec->stripes_found, dec->segments_rejected, dec->centres_rejected, dec->empty_columns);
     decoded.push_back(std::move(*dec));
   }
   const auto t0 = Clock::now();
@@ -213,14 +190,7 @@ CaseOutcome run_case(const SweepCase& sc) {
     for (std::size_t k = 0; k < picks.size(); ++k) {
       PointOutcome po;
       po.missed = !picks[k].hit;
-      if (po.missed) {
-        po.reason = "the ray meets no surface of the scan's points";
-        if (std::getenv("SWEEP_DEBUG")) {
-          const auto span = cad::ray_box_interval(rays[k], box);
-          const cloud::LineProbe h = probe.probe_ray(rays[k].origin, rays[k].direction, 0, span ? span->second + 30 : 200);
-          std::printf("      online %zu: %s (points %zu planes %d radius %.1f)\n", k, h.miss.c_str(), h.points, h.planes, h.radius_mm);
-        }
-      }
+      if (po.missed) po.reason = "the ray meets no surface of the scan's points";
       const Vec3 seam = T_true.linear() * Vec3::UnitX(), e = picks[k].p2 - truth[k];
       po.along_mm = e.dot(seam), po.across_mm = (e - po.along_mm * seam).norm();
       out.points.push_back(po);
@@ -261,20 +231,6 @@ CaseOutcome run_case(const SweepCase& sc) {
   out.job_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   if (!result) return finish("verify refused its input");
   const auto& r = *result;
-  if (std::getenv("SWEEP_DEBUG")) {
-    std::printf("      icp: %d iterations %s fitness %.3f rmse %.3f; residuals rmse %.3f median %.3f p95 %.3f max %.3f used %zu excluded %zu\n",
-                r.icp.iterations, registration::to_string(r.icp.stop), r.icp.fitness, r.icp.rmse_mm, r.residuals.stats.rmse_mm,
-                r.residuals.stats.median_mm, r.residuals.stats.p95_mm, r.residuals.stats.max_mm, r.residuals.used, r.residuals.excluded);
-    // Where the large residuals are, in the part's frame.
-    const Eigen::Isometry3d back = (r.icp.T_scan_cad * T_nominal).inverse();
-    int shown = 0;
-    for (std::size_t i = 0; i < r.residuals.distance_mm.size() && shown < 12; i += 7)
-      if (r.residuals.distance_mm[i] > 1.0) {
-        const Vec3 q = back * (r.icp.T_scan_cad * visible->samples.points[i]);
-        std::printf("        residual %.2f at part (%.1f, %.1f, %.1f)\n", r.residuals.distance_mm[i], q.x(), q.y(), q.z());
-        ++shown;
-      }
-  }
   out.verdict = registration::to_string(r.verdict.verdict);
   out.global_rmse_mm = r.verdict.global_rmse_mm, out.local_rmse_mm = r.verdict.local_rmse_mm;
   for (const auto& reason : r.verdict.reasons) out.reasons.push_back(reason.message);
@@ -293,9 +249,6 @@ CaseOutcome run_case(const SweepCase& sc) {
       if (!unseen.empty()) po.reason = unseen;
     }
     const Vec3 e = cp.translated - truth[k];
-    if (std::getenv("SWEEP_DEBUG"))
-      std::printf("      cp %zu: dev %.3f offset %.3f seam %d lateral %.3f reg-truth %.3f\n", k, cp.deviation_mm, cp.offset_mm,
-                  cp.on_seam, cp.lateral_mm, (cp.registered - truth[k]).norm());
     po.along_mm = e.dot(seam), po.across_mm = (e - po.along_mm * seam).norm();
     out.points.push_back(po);
   }
