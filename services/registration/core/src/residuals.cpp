@@ -37,7 +37,8 @@ ResidualStats residual_stats(const std::vector<double>& distances_mm) {
 
 tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::Vec3>& points,
                                                         const Eigen::Isometry3d& T_scan_cad, const ScanSurface& scan,
-                                                        const ResidualOptions& options) {
+                                                        const ResidualOptions& options,
+                                                        const std::vector<geom::Vec3>& normals) {
   if (auto ok = detail::validate_points(points, 1, "cad_sample.points"); !ok) return tl::unexpected(ok.error());
   if (auto ok = validate_rigid(T_scan_cad, "transform"); !ok) return tl::unexpected(ok.error());
   if (!(options.gate_mm > 0) || !std::isfinite(options.gate_mm))
@@ -48,6 +49,8 @@ tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::
   // the same local planes (a randomly ordered 500k-point sample against a 1M-point scan: 4.3 s
   // in input order). Results go back to the input order.
   const std::vector<std::size_t> order = detail::spatial_order(points);
+  const bool check_normals = normals.size() == points.size() && options.max_normal_angle_deg < 180;
+  const double min_cos = std::cos(options.max_normal_angle_deg * M_PI / 180);
   // Each query is hinted with the last match's nearest scan point (ScanSurface::closest): in
   // Morton order that is usually a neighbour's, so most queries skip the k-d tree.
   detail::parallel_chunks(points.size(), options.threads, [&](unsigned, std::size_t b, std::size_t e) {
@@ -56,8 +59,10 @@ tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::
       const std::size_t i = order[k];
       const SurfaceMatch m = scan.closest(T_scan_cad * points[i], options.gate_mm, hint);
       if (!m.found) continue;
-      r.distance_mm[i] = m.distance_mm;
       hint = m.nearest;
+      // Scan normals face the sensor, CAD normals out of the part: the same face agrees in sign.
+      if (check_normals && (T_scan_cad.linear() * normals[i]).dot(m.normal) < min_cos * normals[i].norm()) continue;
+      r.distance_mm[i] = m.distance_mm;
     }
   });
   for (const double x : r.distance_mm) (std::isnan(x) ? r.excluded : r.used)++;

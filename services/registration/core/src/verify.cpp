@@ -16,7 +16,7 @@ tl::expected<VerifyResult, Error> verify(const geom::PointCloud& cad_sample, con
   if (!icp) return tl::unexpected(icp.error());
   out.icp = std::move(*icp);
   const double gate = options.residual_gate_mm > 0 ? options.residual_gate_mm : options.icp.max_correspondence_mm;
-  auto residuals = surface_residuals(cad_sample.points, out.icp.T_scan_cad, scan, {gate, options.icp.threads});
+  auto residuals = surface_residuals(cad_sample.points, out.icp.T_scan_cad, scan, {gate, options.icp.threads}, cad_sample.normals);
   if (!residuals) return tl::unexpected(residuals.error());
   out.residuals = std::move(*residuals);
   auto moved = translate_control_points(control_points, out.icp.T_scan_cad, scan, options.control_points);

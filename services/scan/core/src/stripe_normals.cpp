@@ -1,8 +1,14 @@
 #include "seampath/scan/stripe_decoder.hpp"
 
+#include <cmath>
+#include <cstdint>
+
 namespace seampath::scan {
 namespace {
 constexpr double kKinkCos = 0.94;  // ~20°
+constexpr int kBorrowColumns = 12;     // how far along its stripe a point looks for a trusted normal
+constexpr double kBorrowMm = 6;        // … and no farther in space
+constexpr double kInPlaneSin = 0.17;   // that normal within ~10° of perpendicular to its stripe
 }  // namespace
 
 std::vector<geom::Vec3> grid_normals(const DecodedScan& scan, const Calibration& calib) {
@@ -28,7 +34,8 @@ std::vector<geom::Vec3> grid_normals(const DecodedScan& scan, const Calibration&
     }
     return std::nullopt;
   };
-  std::vector<geom::Vec3> normals(scan.points.size());
+  std::vector<geom::Vec3> normals(scan.points.size()), along_dir(scan.points.size(), geom::Vec3::Zero());
+  std::vector<std::uint8_t> trusted(scan.points.size(), 0);
   for (const auto& p : scan.points) {
     const std::size_t i = static_cast<std::size_t>(&p - scan.points.data());
     const geom::Vec3 to_camera = (camera - p.p_S).normalized();
@@ -41,6 +48,8 @@ std::vector<geom::Vec3> grid_normals(const DecodedScan& scan, const Calibration&
     const geom::Vec3 *up = at(s + 1, p.col), *down = at(s - 1, p.col);
     if (up && down && (*up - p.p_S).normalized().dot((p.p_S - *down).normalized()) < kKinkCos) across.reset();
     geom::Vec3 n = along && across ? along->cross(*across) : geom::Vec3::Zero();
+    trusted[i] = n.norm() > 1e-12;
+    if (along && along->norm() > 1e-12) along_dir[i] = along->normalized();
     // Without a trusted neighbour across: the direction to the camera, made perpendicular to the
     // stripe (the surface holds the stripe; of the normals that allows, the one facing the camera
     // most is the likeliest, and exact where the surface's tilt lies along the stripe).
@@ -52,7 +61,34 @@ std::vector<geom::Vec3> grid_normals(const DecodedScan& scan, const Calibration&
     n.normalize();
     normals[i] = n.dot(to_camera) < 0 ? -n : n;
   }
-  return normals;
+  // A point without a trusted neighbour across takes the normal of the nearest trusted point of
+  // its own stripe a few mm away on the same face: one whose normal is perpendicular to this
+  // point's stripe direction (the stripe lies in that surface).
+  auto index_at = [&](int s, int c) -> std::int32_t {
+    if (s < 0 || s >= stripes || c < 0 || c >= width) return -1;
+    return scan.grid[static_cast<std::size_t>(s) * width + c];
+  };
+  std::vector<geom::Vec3> borrowed = normals;
+  for (const auto& p : scan.points) {
+    const std::size_t i = static_cast<std::size_t>(&p - scan.points.data());
+    if (trusted[i] || along_dir[i].isZero()) continue;
+    const int s = p.stripe - calib.n_min;
+    for (int k = 1; k <= kBorrowColumns; ++k) {
+      bool done = false;
+      for (const int c : {p.col - k, p.col + k}) {
+        const std::int32_t j = index_at(s, c);
+        if (j < 0 || !trusted[static_cast<std::size_t>(j)]) continue;
+        const geom::Vec3& q = scan.points[static_cast<std::size_t>(j)].p_S;
+        const geom::Vec3& m = normals[static_cast<std::size_t>(j)];
+        if ((q - p.p_S).norm() > kBorrowMm || std::abs(m.dot(along_dir[i])) > kInPlaneSin) continue;
+        borrowed[i] = m;
+        done = true;
+        break;
+      }
+      if (done) break;
+    }
+  }
+  return borrowed;
 }
 
 }  // namespace seampath::scan

@@ -17,6 +17,11 @@ namespace seampath::registration {
 struct ResidualOptions {
   double gate_mm = 10;  // no scan surface within this distance: excluded (outside the scanned area)
   unsigned threads = 0;
+  // With the sample's normals (surface_residuals' `normals`): a match whose scan normal is more
+  // than this far from the registered CAD normal lies on another face (on a sparse stripe scan
+  // the nearest points of a web's foot can be the flange's) and is excluded like one outside the
+  // scanned area. 180: no check.
+  double max_normal_angle_deg = 60;
 };
 
 struct ResidualStats {
@@ -34,10 +39,12 @@ struct SurfaceResiduals {
 
 // points: the CAD sample in CAD coordinates; T_scan_cad applied here. Errors: empty_input,
 // non_finite (point or transform), non_rigid_transform, invalid_options (gate ≤ 0).
+// normals: the sample's, one per point, or empty (then no normal check).
 tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::Vec3>& points,
                                                         const Eigen::Isometry3d& T_scan_cad,
                                                         const ScanSurface& scan,
-                                                        const ResidualOptions& options = {});
+                                                        const ResidualOptions& options = {},
+                                                        const std::vector<geom::Vec3>& normals = {});
 
 // Stats of a list of non-negative distances (NaN entries skipped): also used for local RMSE.
 ResidualStats residual_stats(const std::vector<double>& distances_mm);
