@@ -37,7 +37,8 @@ const char* threshold_of(ReasonCode code) {
     case ReasonCode::correction_cap: return "max_correction_mm";
     case ReasonCode::missed:
     case ReasonCode::no_control_points:
-    case ReasonCode::not_registered: break;
+    case ReasonCode::not_registered:
+    case ReasonCode::unconstrained: break;
   }
   return nullptr;
 }

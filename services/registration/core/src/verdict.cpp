@@ -17,6 +17,7 @@ const char* to_string(ReasonCode code) {
     case ReasonCode::missed: return "missed";
     case ReasonCode::no_control_points: return "no_control_points";
     case ReasonCode::not_registered: return "not_registered";
+    case ReasonCode::unconstrained: return "unconstrained";
   }
   return "unknown";
 }

@@ -2,10 +2,15 @@
 #include "seampath/registration/verify.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <limits>
+#include <optional>
 #include <string>
 
 namespace seampath::registration {
+namespace {
+constexpr double kAcrossShare = 0.5;  // of a weak direction's motion at a control point, across the seam
+}  // namespace
 
 tl::expected<VerifyResult, Error> verify(const geom::PointCloud& cad_sample, const ScanSurface& scan,
                                          std::span<const path::ControlPointFrames> control_points,
@@ -36,11 +41,39 @@ tl::expected<VerifyResult, Error> verify(const geom::PointCloud& cad_sample, con
   const bool registered = out.icp.stop != StopReason::no_overlap && out.residuals.used > 0;
   out.verdict = decide(registered ? out.residuals.stats.rmse_mm : std::numeric_limits<double>::quiet_NaN(),
                        out.control_points, options.verdict, options.control_point_visibility);
-  for (const WeakDirection& w : out.icp.conditioning.weak)
+  // A weak direction moves the part where nothing measures it. Along a straight seam that does
+  // not matter (the torch runs along it anyway): a note. Where it moves a control point across
+  // the seam, off both its approach line (which the scan measures) and the seam's direction,
+  // the weld's place is a guess: flagged.
+  for (const WeakDirection& w : out.icp.conditioning.weak) {
+    std::optional<std::size_t> across_at;
+    double worst = 0;
+    for (std::size_t k = 0; k < out.control_points.size() && k < control_points.size(); ++k) {
+      const TranslatedControlPoint& cp = out.control_points[k];
+      if (cp.missed) continue;
+      geom::Vec3 m = w.translation ? w.axis : w.axis.cross(cp.registered - out.icp.conditioning.centre);
+      if (!(m.norm() > 1e-9)) continue;
+      m.normalize();
+      geom::Vec3 t = out.icp.T_scan_cad.linear() * control_points[k].q;
+      t -= t.dot(cp.u) * cp.u;
+      if (t.norm() > 1e-9) m -= m.dot(t.normalized()) * t.normalized();
+      m -= m.dot(cp.u) * cp.u;
+      if (m.norm() > worst) worst = m.norm(), across_at = k;
+    }
+    if (across_at && worst > kAcrossShare) {
+      const std::string message = "control point " + std::to_string(*across_at) + ": the scan does not fix the " +
+                                  w.description + ", which moves it across the seam";
+      // An error without any information is reported as 1e6 mm: JSON has no infinity.
+      out.verdict.reasons.push_back({ReasonCode::unconstrained, across_at, std::min(w.expected_error_mm, 1e6),
+                                     options.icp.weak_direction_mm, message});
+      out.verdict.verdict = Verdict::flagged;
+      continue;
+    }
     out.verdict.notes.push_back({"unconstrained", "the scan does not fix the " + w.description +
                                                       (options.icp.freeze_weak_directions
                                                            ? ": the part keeps its nominal placement there"
                                                            : "")});
+  }
   out.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

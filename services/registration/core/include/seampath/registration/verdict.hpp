@@ -26,6 +26,7 @@ enum class ReasonCode {
   missed,            // one control point's line crossed no scan surface
   no_control_points,
   not_registered,    // global RMSE not finite (registration found no overlap)
+  unconstrained,     // the scan does not fix the pose in a direction that moves control points across the seam
 };
 const char* to_string(Verdict verdict);
 const char* to_string(ReasonCode code);
