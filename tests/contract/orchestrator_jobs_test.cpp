@@ -73,14 +73,8 @@ TEST_F(OrchestratorJobs, JobRunsToSucceededWithTheResultOfDesignSection5) {
   EXPECT_EQ(verify["scan"], nlohmann::json({{"cloud", fake_id('2')}}));  // the scan's points, not its mesh
   EXPECT_EQ(verify["thresholds"]["local_rmse_mm"], 0.5);
   EXPECT_EQ(verify["control_points"].size(), 2u);
-  // The visible step's states go on to verify once the registration schema takes them (main's
-  // registration-verify-request.schema.json gains control_point_visibility); until then never.
-  const auto verify_schema = nlohmann::json::parse(*json::proto_file("schemas/registration-verify-request.schema.json"));
-  if (verify_schema["properties"].contains("control_point_visibility")) {
-    EXPECT_EQ(verify["control_point_visibility"], nlohmann::json({"visible", "occluded"}));
-  } else {
-    EXPECT_FALSE(verify.contains("control_point_visibility"));
-  }
+  // The visible step's states go on to verify.
+  EXPECT_EQ(verify["control_point_visibility"], nlohmann::json({"visible", "occluded"}));
   const auto exported = cell_.exporter.last("/v1/programs");
   EXPECT_TRUE(matches_schema(exported.dump(), "export-programs-request.schema.json"));
   EXPECT_EQ(exported["settings"]["program"], "tee");

@@ -7,7 +7,8 @@
 #include <random>
 
 #include <Eigen/Eigenvalues>
-#include <nanoflann.hpp>
+
+#include "points_kdtree.hpp"
 
 namespace seampath::cloud {
 namespace {
@@ -101,7 +102,7 @@ std::vector<Plane> fit_planes(const Local& s, double radius, const LineProbeOpti
   while (planes.size() < kMaxPlanes && pool.size() >= o.min_plane_points) {
     hyps.clear();
     for (std::size_t h = 0; h < kHypotheses; ++h) {
-      Vec3 c, n = Vec3::Zero();
+      Vec3 c = Vec3::Zero(), n = Vec3::Zero();
       if (!s.n.empty()) {  // a point and its normal, where it has one
         const std::uint32_t i = pool[(h * pool.size()) / kHypotheses];
         c = s.q[i], n = s.n[i];
@@ -270,32 +271,18 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
   return out;
 }
 
-namespace {
-struct Adaptor {
-  const std::vector<Vec3>* pts = nullptr;
-  [[nodiscard]] std::size_t kdtree_get_point_count() const { return pts->size(); }
-  [[nodiscard]] double kdtree_get_pt(std::size_t i, std::size_t dim) const {
-    return (*pts)[i][static_cast<Eigen::Index>(dim)];
-  }
-  template <class Box>
-  bool kdtree_get_bbox(Box& /*unused*/) const {
-    return false;
-  }
-};
-using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Adaptor>, Adaptor, 3, std::size_t>;
-}  // namespace
 
 struct PointProbe::Impl {
   std::vector<Vec3> points, normals;
-  Adaptor adaptor;
-  std::unique_ptr<Tree> tree;
+  detail::PointsAdaptor adaptor;
+  std::unique_ptr<detail::PointsKdTree> tree;
 };
 
 PointProbe::PointProbe(std::vector<Vec3> points, std::vector<Vec3> normals) : impl_(std::make_unique<Impl>()) {
   impl_->points = std::move(points);
   if (normals.size() == impl_->points.size()) impl_->normals = std::move(normals);
   impl_->adaptor.pts = &impl_->points;
-  impl_->tree = std::make_unique<Tree>(3, impl_->adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  impl_->tree = std::make_unique<detail::PointsKdTree>(3, impl_->adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   if (!impl_->points.empty()) impl_->tree->buildIndex();
 }
 PointProbe::~PointProbe() = default;

@@ -4,30 +4,11 @@
 #include <algorithm>
 
 #include <Eigen/Eigenvalues>
-#include <nanoflann.hpp>
 
 #include "seampath/cloud/normals.hpp"
+#include "points_kdtree.hpp"
 
 namespace seampath::cloud {
-namespace {
-
-struct PointsAdaptor {
-  const std::vector<geom::Vec3>& pts;
-  [[nodiscard]] std::size_t kdtree_get_point_count() const { return pts.size(); }
-  [[nodiscard]] double kdtree_get_pt(std::size_t i, std::size_t dim) const {
-    return pts[i][static_cast<Eigen::Index>(dim)];
-  }
-  template <class Box>
-  bool kdtree_get_bbox(Box& /*unused*/) const {
-    return false;
-  }  // let nanoflann compute it
-};
-
-using KdTree =
-    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
-                                        PointsAdaptor, 3, std::size_t>;
-
-}  // namespace
 
 void estimate_normals(geom::PointCloud& cloud, const NormalOptions& options) {
   cloud.normals.clear();
@@ -35,8 +16,8 @@ void estimate_normals(geom::PointCloud& cloud, const NormalOptions& options) {
   if (n < 3) return;
   const std::size_t k =
       std::clamp<std::size_t>(static_cast<std::size_t>(std::max(options.k_neighbours, 3)), 3, n);
-  const PointsAdaptor adaptor{cloud.points};
-  KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  const detail::PointsAdaptor adaptor{&cloud.points};
+  detail::PointsKdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   std::vector<std::size_t> idx(k);
   std::vector<double> dist2(k);
   cloud.normals.resize(n);

@@ -244,10 +244,6 @@ CaseOutcome run_case(const SweepCase& sc) {
     const auto& cp = r.control_points[k];
     PointOutcome po;
     po.missed = cp.missed, po.reason = cp.miss_reason;
-    if (cp.missed && k < vo.control_point_visibility.size()) {
-      const std::string unseen = registration::unseen_reason(vo.control_point_visibility[k]);
-      if (!unseen.empty()) po.reason = unseen;
-    }
     const Vec3 e = cp.translated - truth[k];
     po.along_mm = e.dot(seam), po.across_mm = (e - po.along_mm * seam).norm();
     out.points.push_back(po);

@@ -9,24 +9,10 @@
 // job_result.hpp documents; it is also kept whole as service_response.
 #include "steps.hpp"
 
-#include "seampath/json/schema.hpp"
 #include "seampath/orchestrator/job_plan.hpp"
 
 namespace seampath::orchestrator_steps {
 namespace {
-
-// The visible step's per-point states go on as control_point_visibility, so that a point the scan
-// cannot see is reported with its reason. The registration service refuses members its schema
-// lacks, so they go only once registration-verify-request.schema.json has the member: the schema
-// compiled into this binary, from the same proto-json as the service's.
-bool verify_takes_visibility() {
-  static const bool takes = [] {
-    const std::string_view* text = json::proto_file("schemas/registration-verify-request.schema.json");
-    const auto schema = text ? nlohmann::json::parse(*text, nullptr, false) : nlohmann::json();
-    return schema.is_object() && schema.contains("properties") && schema["properties"].contains("control_point_visibility");
-  }();
-  return takes;
-}
 
 nlohmann::json verify_body(const StepContext& ctx) {
   const auto& scan = ctx.outputs.at(orchestrator::final_scan_step(ctx.request));
@@ -36,9 +22,10 @@ nlohmann::json verify_body(const StepContext& ctx) {
   body["scan"] = {{"cloud", scan["cloud"]}};
   body["control_points"] = cps;
   // One state per control point, in their order: "visible", "outside_view", "out_of_range",
-  // "occluded" or "shadowed" (cad-visible-response.schema.json).
+  // "occluded" or "shadowed" (cad-visible-response.schema.json), so that a point the scan
+  // cannot see is reported with its reason.
   const auto& visible = ctx.outputs.at("visible");
-  if (verify_takes_visibility() && visible.contains("point_visibility"))
+  if (visible.contains("point_visibility"))
     body["control_point_visibility"] = visible["point_visibility"];
   nlohmann::json thresholds = {{"global_rmse_mm", 0.5}, {"local_rmse_mm", 0.5}};
   if (ctx.request.contains("thresholds")) thresholds.update(ctx.request["thresholds"]);

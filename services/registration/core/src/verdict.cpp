@@ -31,7 +31,7 @@ std::string unseen_reason(const std::string& v) {
 }
 
 VerdictResult decide(double global_rmse_mm, std::span<const TranslatedControlPoint> points,
-                     const VerdictOptions& o, std::span<const std::string> visibility) {
+                     const VerdictOptions& o) {
   VerdictResult v;
   v.global_rmse_mm = global_rmse_mm;
   char buf[160];
@@ -54,9 +54,8 @@ VerdictResult decide(double global_rmse_mm, std::span<const TranslatedControlPoi
   for (std::size_t k = 0; k < points.size(); ++k) {
     const auto& p = points[k];
     if (p.missed) {
-      std::string why = k < visibility.size() ? unseen_reason(visibility[k]) : std::string();
-      if (why.empty()) why = p.miss_reason.empty() ? "its approach line crosses no scanned surface" : p.miss_reason;
-      std::snprintf(buf, sizeof buf, "control point %zu missed: %s", k, why.c_str());
+      const char* why = p.miss_reason.empty() ? "its approach line crosses no scanned surface" : p.miss_reason.c_str();
+      std::snprintf(buf, sizeof buf, "control point %zu missed: %s", k, why);
       add(ReasonCode::missed, k, 0, 0);
       continue;
     }

@@ -32,15 +32,17 @@ tl::expected<VerifyResult, Error> verify(const geom::PointCloud& cad_sample, con
   for (std::size_t k = 0; k < out.control_points.size() && k < options.control_point_visibility.size(); ++k) {
     const std::string why = unseen_reason(options.control_point_visibility[k]);
     TranslatedControlPoint& cp = out.control_points[k];
-    if (why.empty() || cp.missed) continue;
+    if (why.empty()) continue;
+    cp.miss_reason = why;
+    if (cp.missed) continue;
     const geom::Vec3 back = cp.registered - cp.translated;
-    cp.missed = true, cp.miss_reason = why, cp.on_seam = false, cp.lateral_mm = 0;
+    cp.missed = true, cp.on_seam = false, cp.lateral_mm = 0;
     cp.translated = cp.registered, cp.approach += back, cp.retreat += back;
     cp.deviation_mm = 0, cp.offset_mm = 0, cp.surface_normal = geom::Vec3::Zero();
   }
   const bool registered = out.icp.stop != StopReason::no_overlap && out.residuals.used > 0;
   out.verdict = decide(registered ? out.residuals.stats.rmse_mm : std::numeric_limits<double>::quiet_NaN(),
-                       out.control_points, options.verdict, options.control_point_visibility);
+                       out.control_points, options.verdict);
   // A weak direction moves the part where nothing measures it. Along a straight seam that does
   // not matter (the torch runs along it anyway): a note. Where it moves a control point across
   // the seam, off both its approach line (which the scan measures) and the seam's direction,

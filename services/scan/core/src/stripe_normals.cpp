@@ -14,9 +14,12 @@ constexpr double kInPlaneSin = 0.17;   // that normal within ~10° of perpendicu
 std::vector<geom::Vec3> grid_normals(const DecodedScan& scan, const Calibration& calib) {
   const geom::Vec3 camera(calib.Dp, 0, calib.Ds);
   const int stripes = scan.grid_stripes, width = scan.grid_width;
+  auto index_at = [&](int s, int c) -> std::int32_t {  // −1: no point (or a cell two centres claim)
+    if (s < 0 || s >= stripes || c < 0 || c >= width) return -1;
+    return scan.grid[static_cast<std::size_t>(s) * width + c];
+  };
   auto at = [&](int s, int c) -> const geom::Vec3* {
-    if (s < 0 || s >= stripes || c < 0 || c >= width) return nullptr;
-    const std::int32_t i = scan.grid[static_cast<std::size_t>(s) * width + c];
+    const std::int32_t i = index_at(s, c);
     return i < 0 ? nullptr : &scan.points[static_cast<std::size_t>(i)].p_S;
   };
   // The widest central difference up to `reach` steps (a longer baseline averages the depth
@@ -64,10 +67,6 @@ std::vector<geom::Vec3> grid_normals(const DecodedScan& scan, const Calibration&
   // A point without a trusted neighbour across takes the normal of the nearest trusted point of
   // its own stripe a few mm away on the same face: one whose normal is perpendicular to this
   // point's stripe direction (the stripe lies in that surface).
-  auto index_at = [&](int s, int c) -> std::int32_t {
-    if (s < 0 || s >= stripes || c < 0 || c >= width) return -1;
-    return scan.grid[static_cast<std::size_t>(s) * width + c];
-  };
   std::vector<geom::Vec3> borrowed = normals;
   for (const auto& p : scan.points) {
     const std::size_t i = static_cast<std::size_t>(&p - scan.points.data());

@@ -55,14 +55,14 @@ struct VerdictResult {
   std::vector<VerdictReason> reasons;  // empty iff proceed
 };
 
-// A missed point's message says why: visibility[k] (from the cad service's visible step:
-// "occluded", "shadowed", "out_of_range", "outside_view"; empty or "visible": unknown or seen),
-// else what the scan lacked there (TranslatedControlPoint::miss_reason).
+// A missed point's message says why (TranslatedControlPoint::miss_reason: what the scan lacked
+// there, or, set by verify(), why the scanner could not see it).
 VerdictResult decide(double global_rmse_mm, std::span<const TranslatedControlPoint> points,
-                     const VerdictOptions& options = {}, std::span<const std::string> visibility = {});
+                     const VerdictOptions& options = {});
 
-// The message of a control point that the scanner could not see: "occluded from the camera", …;
-// empty for "visible" or an unknown state.
+// The message of a control point that the scanner could not see, from the cad service's visible
+// step state ("occluded" → "occluded from the camera", "shadowed", "out_of_range",
+// "outside_view"); empty for "visible" or an unknown state.
 std::string unseen_reason(const std::string& visibility);
 
 }  // namespace seampath::registration

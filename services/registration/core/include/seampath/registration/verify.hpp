@@ -20,7 +20,8 @@ struct VerifyOptions {
   double residual_gate_mm = 0;  // global RMSE gate; 0 = icp.max_correspondence_mm
   ControlPointOptions control_points;
   VerdictOptions verdict;
-  // One per control point, from the cad service's visible step (see decide()); may be empty.
+  // One per control point, from the cad service's visible step (see unseen_reason()); a point
+  // that is not "visible" is missed with that reason. May be empty.
   std::vector<std::string> control_point_visibility;
 };
 
