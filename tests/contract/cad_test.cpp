@@ -450,6 +450,23 @@ TEST_F(CadContract, VisibleSurfaceOfSeveralViewsIsTheirUnionWithEachPointsState)
   EXPECT_FALSE(out.contains("point_visibility"));  // only when asked
 }
 
+// Issue 15: surface seen more obliquely than max_incidence_deg is not visible. Looking along
+// (1, 0, −1)/√2 the cube shows its top and its −x face, each at 45°: both kept at a 50° limit
+// (200 mm² in all), neither at 40°; beyond 90° the member is refused.
+TEST_F(CadContract, VisibleSurfaceLeavesOutWhatIsSeenAtGrazingIncidence) {
+  const std::string id = load(kCube);
+  const nlohmann::json oblique = {{"orthographic", {{"direction", {1, 0, -1}}, {"width", 64}, {"height", 64}}}};
+  auto r = post("/v1/meshes/" + id + "/visible",
+                nlohmann::json{{"view", oblique}, {"max_points", 400}, {"max_incidence_deg", 50}}.dump());
+  ASSERT_EQ(r.status, 200u) << r.body;
+  EXPECT_NEAR(nlohmann::json::parse(r.body)["visible_area_mm2"].get<double>(), 200, 20);
+  r = post("/v1/meshes/" + id + "/visible", nlohmann::json{{"view", oblique}, {"max_incidence_deg", 40}}.dump());
+  EXPECT_TRUE(is_problem(r, 422)) << r.status << " " << r.body;
+  r = post("/v1/meshes/" + id + "/visible", nlohmann::json{{"view", oblique}, {"max_incidence_deg", 91}}.dump());
+  ASSERT_TRUE(is_problem(r, 422));
+  EXPECT_EQ(nlohmann::json::parse(r.body)["errors"][0]["pointer"], "/max_incidence_deg");
+}
+
 TEST_F(CadContract, VisibleRequestErrorsPointAtTheirMember) {
   const std::string id = load(kCube);
   auto pointer_of = [&](const nlohmann::json& body) {

@@ -192,5 +192,29 @@ TEST_F(Verify, BadControlPointsAre422sNamingThem) {
   EXPECT_EQ(nlohmann::json::parse(r.body)["errors"][0]["pointer"], "/control_points");
 }
 
+// Issue 15: the visible step's state of each control point. One the scanner cannot see is missed
+// with the reason, whatever scan lies near its line (here the shelf's points are all there).
+TEST_F(Verify, AControlPointTheScannerCannotSeeIsMissedWithItsReason) {
+  nlohmann::json body = request(plates(), known_T());
+  body["control_point_visibility"] = {"visible", "shadowed"};
+  const auto out = verify(body);
+  EXPECT_EQ(out["verdict"], "flagged");
+  const auto& cps = out["control_points"];
+  EXPECT_FALSE(cps[0]["missed"].get<bool>());
+  EXPECT_TRUE(cps[1]["missed"].get<bool>());
+  EXPECT_EQ(cps[1]["miss_reason"], "shadowed from the projector");
+  EXPECT_EQ(cps[1]["deviation_mm"], 0.0);
+  EXPECT_EQ(cps[1]["translated"], cps[1]["registered"]);
+  ASSERT_EQ(out["reasons"].size(), 1u) << out["reasons"];
+  EXPECT_EQ(out["reasons"][0]["kind"], "missed");
+  EXPECT_EQ(out["reasons"][0]["control_point"], 1);
+  EXPECT_EQ(out["reasons"][0]["message"], "control point 1 missed: shadowed from the projector");
+
+  body["control_point_visibility"] = {"visible", "hidden"};  // not a state
+  auto r = post("/v1/verify", body.dump());
+  ASSERT_TRUE(is_problem(r, 422));
+  EXPECT_EQ(nlohmann::json::parse(r.body)["errors"][0]["pointer"], "/control_point_visibility/1");
+}
+
 }  // namespace
 }  // namespace seampath::contract

@@ -60,6 +60,9 @@ TEST(VisibleRequest, EveryImageScanIsAViewWithItsProjector) {
   EXPECT_TRUE(point(second["second_centre"]).isApprox(Vector3d(0, 500, 0), 1e-9));
   EXPECT_EQ((*body)["max_points"], 5000);  // the job's sampling options pass through
   EXPECT_EQ((*body)["seed"], 4);
+  EXPECT_EQ((*body)["max_incidence_deg"], 75);  // a stripe scanner's limit, unless the job sets it
+  job["visible"]["max_incidence_deg"] = 60;
+  EXPECT_EQ((*visible_request(job))["max_incidence_deg"], 60);
 }
 
 TEST(VisibleRequest, OneImageScanHasNoMoreViewsAndAnExplicitViewWins) {
@@ -71,6 +74,7 @@ TEST(VisibleRequest, OneImageScanHasNoMoreViewsAndAnExplicitViewWins) {
   ASSERT_TRUE(chosen);
   EXPECT_FALSE(chosen->contains("more_views"));
   EXPECT_FALSE(chosen->contains("second_centre"));
+  EXPECT_FALSE(chosen->contains("max_incidence_deg"));  // an explicit view is no scanner
   EXPECT_TRUE(point((*chosen)["view"]["perspective"]["pose"]["position"]).isApprox(Vector3d(0, 0, 300)));
   EXPECT_FALSE(visible_request({{"scans", {{{"cloud", "sha256:" + std::string(64, 'b')}}}}}));  // nothing to see from
 }
