@@ -161,24 +161,6 @@ CaseOutcome run_case(const SweepCase& sc) {
     return out;
   };
 
-  // The surface the job measures on: one view's cloud, or the merge step's.
-  std::optional<registration::ScanSurface> surface;
-  if (sc.views.size() == 1) {
-    auto s = registration::ScanSurface::from_cloud(clouds[0]);
-    if (!s) return finish("the scan is too small");
-    surface = std::move(*s);
-  } else {
-    std::vector<scan::Patch> patches;
-    for (auto& c : clouds) patches.push_back({std::move(c), Eigen::Isometry3d::Identity()});
-    scan::MergeOptions mo;
-    mo.voxel_mm = 0;  // the job's merge of stripe scans: every view's points as decoded
-    scan::MergeResult merged = scan::merge(patches, mo);
-    auto s = registration::ScanSurface::from_cloud(std::move(merged.cloud));
-    if (!s) return finish("the merged scan is too small");
-    surface = std::move(*s);
-  }
-
-  std::vector<path::ControlPointInput> inputs;
   if (sc.online) {
     // Online mode picks on the scan itself (the job's load_scan_mesh: the first scan's mesh),
     // on the surface its points give (the cad path step with surface "points").
@@ -200,8 +182,26 @@ CaseOutcome run_case(const SweepCase& sc) {
     return out;
   }
 
+  // The surface the job measures on: one view's cloud, or the merge step's.
+  std::optional<registration::ScanSurface> surface;
+  if (sc.views.size() == 1) {
+    auto s = registration::ScanSurface::from_cloud(clouds[0]);
+    if (!s) return finish("the scan is too small");
+    surface = std::move(*s);
+  } else {
+    std::vector<scan::Patch> patches;
+    for (auto& c : clouds) patches.push_back({std::move(c), Eigen::Isometry3d::Identity()});
+    scan::MergeOptions mo;
+    mo.voxel_mm = 0;  // the job's merge of stripe scans: every view's points as decoded
+    scan::MergeResult merged = scan::merge(patches, mo);
+    auto s = registration::ScanSurface::from_cloud(std::move(merged.cloud));
+    if (!s) return finish("the merged scan is too small");
+    surface = std::move(*s);
+  }
+
   const geom::TriangleMesh cad = geom::transformed(nominal.mesh, T_nominal);
   const raycast::RayScene scene(cad);
+  std::vector<path::ControlPointInput> inputs;
   for (const cad::Pick& p : cad::pick(scene, cad, rays)) {
     if (!p.hit) return finish("a pick ray missed the CAD");
     inputs.push_back({p.p1, p.p2});
