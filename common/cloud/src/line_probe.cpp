@@ -19,21 +19,74 @@ constexpr int kMaxPlanes = 4;
 constexpr std::size_t kHypotheses = 48;  // plane hypotheses per extraction
 constexpr double kMinToleranceMm = 0.2;  // the narrowest inlier band of a plane
 constexpr std::size_t kTries = 8;         // hypotheses refined per extraction, best first
-constexpr int kRefinements = 2;          // PCA refits on the inliers
+constexpr int kRefinements = 4;          // PCA refits on the inliers (a noisy plane's band widens over them)
 constexpr double kAgreeCos = 0.866;
 constexpr double kEdgeSlackMm = 1.5;      // a crossing this near a plane's points needs no footprint test
 constexpr double kMaxGapDeg = 200;
-constexpr double kConfirmMm = 0.3;        // two radii agreeing this well agree      // a point's normal within 30° of its plane's
+constexpr double kConfirmMm = 0.3;        // two radii agreeing this well agree
+constexpr double kMaxBandMm = 1.2;        // the widest inlier band a noisy plane may grow to
 
 struct Plane {
   Vec3 centre = Vec3::Zero(), normal = Vec3::UnitZ();
   std::vector<std::uint32_t> inliers;  // into the local arrays
   Vec3 seen_from = Vec3::Zero();       // the mean of its inliers' normals (zero: none known)
+  // The fit's statistics, for the variance of its offset: the inliers' mean, in-plane axes and
+  // variances along them, and the noise σ² across the plane.
+  Vec3 mean = Vec3::Zero(), axis1 = Vec3::UnitX(), axis2 = Vec3::UnitY();
+  double var1 = 0, var2 = 0, noise2 = 0;
+  double band = 0;  // the inlier band it ended with
 };
 
 struct Local {
   std::vector<Vec3> q, n;  // the points in the cylinder (and their normals, if any)
 };
+
+// σ of Gaussian noise whose samples within ±band have a median distance med from the plane:
+// the median of |z| for z ~ N(0, 1) cut to |z| < k is q(k), erf(q/√2) = ½·erf(k/√2), so
+// med/band = q(k)/k, solved for k = band/σ by bisection. A median, not an RMS: the few points
+// beside a corner whose stripe centres the kink biased must not widen the band. Where med
+// reaches 0.48·band the spread is nearly uniform: σ is unknown and large (taken as 2 × band).
+double untruncated_sigma(double med, double band) {
+  if (!(band > 0)) return med / 0.6745;
+  auto q = [](double k) {
+    const double target = 0.5 * std::erf(k / std::sqrt(2.0));
+    double lo = 0, hi = k;
+    for (int i = 0; i < 40; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (std::erf(mid / std::sqrt(2.0)) < target ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  const double r = med / band;
+  if (r >= q(0.5) / 0.5) return 2 * band;
+  double lo = 0.5, hi = 12;
+  for (int i = 0; i < 30; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (q(mid) / mid > r ? lo : hi) = mid;
+  }
+  return band / (0.5 * (lo + hi));
+}
+
+// The median distance of the points idx from the plane (c, n).
+double median_distance(const Local& s, const std::vector<std::uint32_t>& idx, const Vec3& c, const Vec3& n) {
+  std::vector<double> d;
+  d.reserve(idx.size());
+  for (const std::uint32_t i : idx) d.push_back(std::abs(n.dot(s.q[i] - c)));
+  if (d.empty()) return 0;
+  auto mid = d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2);
+  std::nth_element(d.begin(), mid, d.end());
+  return *mid;
+}
+
+// Variance of the fitted plane's offset at x (along its normal): σ²(1/n + u²/(n·λ₁) + v²/(n·λ₂)),
+// u, v the in-plane distances of x from the inliers' mean (the least-squares plane's standard error).
+double offset_variance(const Plane& pl, const Vec3& x) {
+  const double n = std::max<double>(1, static_cast<double>(pl.inliers.size()));
+  const Vec3 r = x - pl.mean;
+  const double u = r.dot(pl.axis1), v = r.dot(pl.axis2);
+  return pl.noise2 / n * (1 + u * u / std::max(pl.var1, 1e-12) + v * v / std::max(pl.var2, 1e-12));
+}
+
 
 std::size_t count_inliers(const Local& s, const std::vector<std::uint32_t>& pool, const Vec3& c, const Vec3& n,
                           double tol) {
@@ -45,9 +98,10 @@ std::size_t count_inliers(const Local& s, const std::vector<std::uint32_t>& pool
 // PCA of the pool points within tol of (c, n), repeated. The inliers must span an area, not a
 // line: one stripe alone leaves the plane's tilt about it unknown (its RMS spread across its
 // main axis must reach min_spread_mm).
-// The inlier band follows the plane's own noise: 3 × the RMS distance of its inliers, between
-// kMinToleranceMm and tol (a clean scan keeps a tight band, a noisy one its points).
-bool refine(const Local& s, const std::vector<std::uint32_t>& pool, double tol, double min_spread, Plane& pl) {
+// The inlier band follows the plane's own noise: 3 × its σ (the inliers' RMS distance, corrected
+// for the band that cut it), between kMinToleranceMm and kMaxBandMm (a clean scan keeps a tight
+// band, a noisy one its points, so that the fit averages them and its σ is not understated).
+bool refine(const Local& s, const std::vector<std::uint32_t>& pool, double tol, double min_spread, double max_band, Plane& pl) {
   double band = tol;
   for (int round = 0; round <= kRefinements; ++round) {
     pl.inliers.clear();
@@ -62,8 +116,11 @@ bool refine(const Local& s, const std::vector<std::uint32_t>& pool, double tol, 
     cov /= static_cast<double>(pl.inliers.size());
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
     if (!(eig.eigenvalues()(1) >= min_spread * min_spread)) return false;
-    if (round < kRefinements) band = std::clamp(3 * std::sqrt(std::max(eig.eigenvalues()(0), 0.0)), kMinToleranceMm, tol);
+    const double sigma = untruncated_sigma(median_distance(s, pl.inliers, mean, eig.eigenvectors().col(0)), band);
+    if (round < kRefinements) band = std::clamp(3 * sigma, kMinToleranceMm, std::max(tol, max_band));
     if (round == kRefinements) {
+      pl.mean = mean, pl.axis1 = eig.eigenvectors().col(2), pl.axis2 = eig.eigenvectors().col(1);
+      pl.var1 = eig.eigenvalues()(2), pl.var2 = eig.eigenvalues()(1), pl.noise2 = sigma * sigma, pl.band = band;
       // One stripe's points are coplanar too, on the projector's light plane, and where the
       // stripe bends over a corner they span an area: a surface's points face along its normal,
       // a light plane's do not. Half of the inliers with a normal must agree within ~30°.
@@ -84,6 +141,33 @@ bool refine(const Local& s, const std::vector<std::uint32_t>& pool, double tol, 
     pl.normal = n.normalized() * (n.dot(pl.normal) < 0 ? -1.0 : 1.0);
   }
   return true;
+}
+
+// At a corner each plane's band reaches into the other's points beside the corner line (a
+// floor's band takes the wall's lowest points), which bends both fits towards the corner and
+// biases the seam's point: each plane is fitted again on its points outside the other's band.
+void refit_apart(const Local& s, Plane& pl, const Plane& other) {
+  std::vector<std::uint32_t> own;
+  for (std::uint32_t i = 0; i < s.q.size(); ++i)
+    if (std::abs(pl.normal.dot(s.q[i] - pl.centre)) <= pl.band && std::abs(other.normal.dot(s.q[i] - other.centre)) > other.band)
+      own.push_back(i);
+  if (own.size() < 6) return;
+  Vec3 mean = Vec3::Zero();
+  for (const std::uint32_t i : own) mean += s.q[i];
+  mean /= static_cast<double>(own.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const std::uint32_t i : own) cov += (s.q[i] - mean) * (s.q[i] - mean).transpose();
+  cov /= static_cast<double>(own.size());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  if (!(eig.eigenvalues()(1) > 0)) return;
+  const Vec3 n = eig.eigenvectors().col(0).normalized();
+  pl.normal = n.dot(pl.normal) < 0 ? Vec3(-n) : n;
+  pl.centre = pl.mean = mean;
+  pl.axis1 = eig.eigenvectors().col(2), pl.axis2 = eig.eigenvectors().col(1);
+  pl.var1 = eig.eigenvalues()(2), pl.var2 = eig.eigenvalues()(1);
+  const double sigma = untruncated_sigma(median_distance(s, own, mean, n), pl.band);
+  pl.noise2 = sigma * sigma;
+  pl.inliers = std::move(own);
 }
 
 // Sequential RANSAC: the best-supported plane, its inliers removed, again. A hypothesis whose
@@ -122,8 +206,13 @@ std::vector<Plane> fit_planes(const Local& s, double radius, const LineProbeOpti
     Plane best;
     bool found = false;
     for (std::size_t h = 0; h < std::min<std::size_t>(hyps.size(), kTries) && !found; ++h) {
-      best.centre = hyps[h].c, best.normal = hyps[h].n;
-      found = refine(s, pool, o.plane_tolerance_mm, spread, best) && best.inliers.size() >= o.min_plane_points;
+      // A band widened for noise can take in a corner's stray points, whose normals then fail the
+      // agreement test: the plane is tried again within the tolerance alone.
+      for (const double max_band : {kMaxBandMm, o.plane_tolerance_mm}) {
+        best.centre = hyps[h].c, best.normal = hyps[h].n;
+        found = refine(s, pool, o.plane_tolerance_mm, spread, max_band, best) && best.inliers.size() >= o.min_plane_points;
+        if (found) break;
+      }
     }
     if (!found) break;
     std::vector<std::uint32_t> rest;
@@ -139,6 +228,12 @@ std::vector<Plane> fit_planes(const Local& s, double radius, const LineProbeOpti
     planes.push_back(std::move(best));
   }
   return planes;
+}
+
+// A plane's offset error δ moves its crossing with the line p + t·d by δ/(n·d) along d.
+Eigen::Matrix3d crossing_covariance(const Plane& pl, const Vec3& x, const Vec3& d) {
+  const double c = pl.normal.dot(d);
+  return offset_variance(pl, x) / std::max(c * c, 1e-6) * d * d.transpose();
 }
 
 struct Crossing {
@@ -230,16 +325,23 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
   for (int k = 1; k < static_cast<int>(planes.size()) && b < 0; ++k)
     if (std::abs(planes[0].normal.dot(planes[static_cast<std::size_t>(k)].normal)) < kink_cos) b = k;
   const Plane& A = planes[static_cast<std::size_t>(a)];
-  const Crossing ca = cross(s, A, p, d, search_mm, radius_mm, o.min_cosine);
   if (b < 0) {
+    const Crossing ca = cross(s, A, p, d, search_mm, radius_mm, o.min_cosine);
     if (!ca.ok) {
       out.miss = "the approach line does not cross the scanned surface near its points";
       return out;
     }
     out.hit = true, out.t = ca.t, out.point = p + ca.t * d, out.normal = A.normal;
+    out.covariance = crossing_covariance(A, out.point, d);
     return out;
   }
+  {
+    const Plane a0 = planes[static_cast<std::size_t>(a)], b0 = planes[static_cast<std::size_t>(b)];
+    refit_apart(s, planes[static_cast<std::size_t>(a)], b0);
+    refit_apart(s, planes[static_cast<std::size_t>(b)], a0);
+  }
   const Plane& B = planes[static_cast<std::size_t>(b)];
+  const Crossing ca = cross(s, A, p, d, search_mm, radius_mm, o.min_cosine);
   const Crossing cb = cross(s, B, p, d, search_mm, radius_mm, o.min_cosine);
   // Concave (a fillet): each plane's points lie in front of the other plane.
   const bool concave = A.normal.dot(B.centre - A.centre) + B.normal.dot(A.centre - B.centre) > 0;
@@ -259,6 +361,9 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
     if (lateral <= o.seam_capture_mm && std::abs(t_line) <= search_mm) {
       out.hit = true, out.seam = true, out.t = t_line, out.point = on_seam, out.lateral_mm = lateral;
       out.normal = (A.normal + B.normal).normalized();
+      // Offsets δA, δB of the planes move the corner line by gA·δA + gB·δB (nA·e = δA, nB·e = δB, e ⟂ K).
+      const Vec3 gA = (A.normal - nn * B.normal) / det, gB = (B.normal - nn * A.normal) / det;
+      out.covariance = offset_variance(A, on_seam) * gA * gA.transpose() + offset_variance(B, on_seam) * gB * gB.transpose();
       return out;
     }
   }
@@ -268,6 +373,7 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
   }
   const Plane& hitp = (ca.ok && c.t == ca.t) ? A : B;
   out.hit = true, out.t = c.t, out.point = p + c.t * d, out.normal = hitp.normal;
+  out.covariance = crossing_covariance(hitp, out.point, d);
   return out;
 }
 
@@ -350,6 +456,9 @@ LineProbe probe_line_growing(std::span<const Vec3> points, std::span<const Vec3>
       const double wider = std::min(2 * r, o.max_radius_mm);
       if (wider <= r) return last;
       const LineProbe check = at_radius(wider);
+      // Agreeing, a seam's point wins over a plane's crossing: the corner fixes the point across
+      // the seam too, the plane only along the line (a narrow cylinder can hold one face alone).
+      if (check.hit && check.seam && !last.seam && (check.point - last.point).norm() <= kConfirmMm) return check;
       if (!check.hit || (check.point - last.point).norm() <= kConfirmMm) return last;
       return (check.point - p).norm() < (last.point - p).norm() ? check : last;
     }

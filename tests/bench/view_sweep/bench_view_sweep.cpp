@@ -3,8 +3,12 @@
 // measured), the worst across- and along-seam error of the translated points against where the
 // picks' targets really are, the verdict, and the time of the job's steps (pick … verify, the
 // decode included, the simulation not). Usage: bench_view_sweep [--quick]
+//   or bench_view_sweep --case JOINT BLOCK ELEVATION AZIMUTH STRIPE SIGMA DEG MM SEED [shift|tilt]
+//   for one case with every control point's outcome (JOINT tee|lap|outside_corner|butt, BLOCK 0|1).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -45,7 +49,31 @@ void row(const sweep::SweepCase& c, const sweep::CaseOutcome& o, const char* wha
 
 }  // namespace
 
+// One case in full: every control point, the verdict's reasons and notes, the pose error.
+int one_case(char** a, int n) {
+  sweep::SweepCase c;
+  const std::string joint = a[0];
+  for (JointType t : {JointType::tee, JointType::lap, JointType::outside_corner, JointType::butt})
+    if (joint == workpiece::to_string(t)) c.joint.type = t;
+  c.joint.locating_block = std::atoi(a[1]) != 0;
+  c.views = {{std::atof(a[2]), std::atof(a[3]), std::atof(a[4])}};
+  c.noise_sigma = std::atof(a[5]), c.offset_deg = std::atof(a[6]), c.offset_mm = std::atof(a[7]);
+  c.seed = std::strtoull(a[8], nullptr, 10);
+  if (n > 9) (std::strcmp(a[9], "shift") == 0 ? c.joint.shift_mm : c.joint.tilt_deg) = std::strcmp(a[9], "shift") == 0 ? 1 : 2;
+  const auto o = sweep::run_case(c);
+  row(c, o, "case");
+  std::printf("decoded %zu points; pose error %.4f° %.4f mm; ICP %d iterations, %s; %s\n", o.decoded_points, o.pose_error_deg,
+              o.pose_error_mm, o.icp_iterations, o.icp_stop.c_str(), o.failure.c_str());
+  for (std::size_t k = 0; k < o.points.size(); ++k)
+    std::printf("  cp %zu: %s across %.3f (1σ %.3f) along %+.3f %s\n", k, o.points[k].missed ? "missed" : "measured",
+                o.points[k].across_mm, o.points[k].uncertainty_mm, o.points[k].along_mm, o.points[k].reason.c_str());
+  for (const auto& r : o.reasons) std::printf("  reason: %s\n", r.c_str());
+  for (const auto& r : o.notes) std::printf("  note: %s\n", r.c_str());
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  if (argc >= 11 && std::strcmp(argv[1], "--case") == 0) return one_case(argv + 2, argc - 2);
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const std::vector<sweep::ScanView> views = quick ? std::vector<sweep::ScanView>{{45, 0, 90}, {65, 30, 45}}
                                                    : std::vector<sweep::ScanView>{{30, 0, 90}, {45, 0, 90}, {65, 30, 90}, {65, -30, 90},
@@ -54,6 +82,7 @@ int main(int argc, char** argv) {
   std::printf("| case | joint | views (elevation/azimuth/stripe °) | noise σ | off nominal | coverage | across mm | along mm | verdict | global RMSE | local RMSE | job ms |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   Tally single, deformed, multi, online;
+  std::vector<double> z[2];  // measured points, single views, stripes across: across error / the method's 1σ, σ 2 and 8
   int index = 0;
   for (JointType t : {JointType::tee, JointType::lap, JointType::outside_corner, JointType::butt}) {
     for (bool block : {false, true}) {
@@ -75,6 +104,8 @@ int main(int argc, char** argv) {
           const bool good = o.coverage() == 1 && o.max_across_mm() <= 0.2 && o.verdict == "proceed" &&
                             (!o.along_constrained || o.max_along_mm() <= 0.5);
           single.good += good;
+          for (const auto& p : o.points)
+            if (!p.missed && p.uncertainty_mm > 0 && st == 90) z[c.noise_sigma > 4].push_back(p.across_mm / p.uncertainty_mm);
           if (v0.elevation_deg == 45 && v0.azimuth_deg == 0 && st == 90) best_single_across = o.max_across_mm();
         }
       }
@@ -127,6 +158,14 @@ int main(int argc, char** argv) {
   std::printf("\nsingle views: %d cases, %d proceed, %d meet every criterion of issue 15 (all points measured, "
               "across ≤ 0.2 mm, along ≤ 0.5 mm where constrained, proceed)\n",
               single.cases, single.proceed, single.good);
+  for (int k = 0; k < 2; ++k) {
+    std::sort(z[k].begin(), z[k].end());
+    auto pct = [&](double q) {
+      return z[k].empty() ? 0.0 : z[k][std::min(z[k].size() - 1, static_cast<std::size_t>(q * static_cast<double>(z[k].size())))];
+    };
+    std::printf("measured points, single views, stripes at 90°, noise σ %d: %zu; across error / the method's 1σ: median %.2f, "
+                "90%% %.2f, 95%% %.2f\n", k ? 8 : 2, z[k].size(), pct(0.5), pct(0.9), pct(0.95));
+  }
   std::printf("deformed parts: %d cases, %d flagged\n", deformed.cases, deformed.good);
   std::printf("multi-view jobs: %d cases, %d at least as complete and as accurate across the seam as the first view alone\n",
               multi.cases, multi.good);

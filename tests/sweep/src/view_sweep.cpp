@@ -240,10 +240,11 @@ CaseOutcome run_case(const SweepCase& sc) {
   for (const auto& w : r.icp.warnings) out.notes.push_back(w);
   const auto err = registration::pose_difference(r.icp.T_scan_cad * T_nominal, T_true);
   out.pose_error_deg = err[0], out.pose_error_mm = err[1];
+  out.icp_iterations = r.icp.iterations, out.icp_stop = r.icp.stop_message;
   for (std::size_t k = 0; k < r.control_points.size(); ++k) {
     const auto& cp = r.control_points[k];
     PointOutcome po;
-    po.missed = cp.missed, po.reason = cp.miss_reason;
+    po.missed = cp.missed, po.reason = cp.miss_reason, po.uncertainty_mm = cp.uncertainty_mm;
     const Vec3 e = cp.translated - truth[k];
     po.along_mm = e.dot(seam), po.across_mm = (e - po.along_mm * seam).norm();
     out.points.push_back(po);

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <cstdlib>
 
 #include "seampath/sweep/view_sweep.hpp"
 
@@ -151,16 +150,4 @@ TEST(ViewSweep, OnlinePicksLandOnTheSeam) {
   }
 }
 
-}  // namespace
-namespace {
-TEST(ViewSweep, One) {
-  const char* e = std::getenv("SWEEP_CASE");
-  if (!e) GTEST_SKIP() << "set SWEEP_CASE=\"type block elevation azimuth stripe online noise\" to run one case";
-  int type = 0, block = 0, online = 0;
-  double el = 45, az = 0, st = 90, noise = 2;
-  std::sscanf(e, "%d %d %lf %lf %lf %d %lf", &type, &block, &el, &az, &st, &online, &noise);
-  sweep::SweepCase c = make(static_cast<JointType>(type), block, {el, az, st}, noise, 1);
-  c.online = online;
-  print(c, sweep::run_case(c));
-}
 }  // namespace

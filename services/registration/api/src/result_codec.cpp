@@ -35,6 +35,7 @@ const char* threshold_of(ReasonCode code) {
     case ReasonCode::global_rmse: return "global_rmse_mm";
     case ReasonCode::local_rmse: return "local_rmse_mm";
     case ReasonCode::correction_cap: return "max_correction_mm";
+    case ReasonCode::uncertain: return "max_uncertainty_mm";
     case ReasonCode::missed:
     case ReasonCode::no_control_points:
     case ReasonCode::not_registered:
@@ -70,7 +71,7 @@ nlohmann::json encode_control_point(std::size_t index, const TranslatedControlPo
                       {"retreat", geom::encode_point(p.retreat)},
                       {"orientation", geom::encode_quaternion(p.orientation)},
                       {"u", geom::encode_point(p.u)}};
-  if (!p.missed) j["surface_normal"] = geom::encode_point(p.surface_normal);
+  if (!p.missed) j["surface_normal"] = geom::encode_point(p.surface_normal), j["uncertainty_mm"] = p.uncertainty_mm;
   if (p.missed && !p.miss_reason.empty()) j["miss_reason"] = p.miss_reason;
   if (p.on_seam) j["on_seam"] = true, j["lateral_mm"] = p.lateral_mm;
   return j;

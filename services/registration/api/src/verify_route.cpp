@@ -15,7 +15,8 @@
 
 // The verdict's thresholds under their JSON names (ranges checked by the schema).
 namespace seampath::registration {
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(VerdictOptions, global_rmse_mm, local_rmse_mm, max_correction_mm)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(VerdictOptions, global_rmse_mm, local_rmse_mm, max_correction_mm,
+                                                max_uncertainty_mm)
 }  // namespace seampath::registration
 
 namespace seampath::registration_api {

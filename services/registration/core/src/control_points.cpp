@@ -39,6 +39,7 @@ tl::expected<std::vector<TranslatedControlPoint>, Error> translate_control_point
     t.offset_mm = hit.hit ? hit.t : 0;
     t.deviation_mm = (t.translated - t.registered).norm();
     t.surface_normal = hit.normal;
+    t.covariance = hit.covariance;
     const geom::Vec3 shift = t.translated - t.registered;
     t.approach = T * cp.approach + shift;
     t.retreat = T * cp.retreat + shift;

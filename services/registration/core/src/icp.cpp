@@ -4,6 +4,7 @@
 // A final correspondence pass at the returned pose gives fitness, RMSE and conditioning.
 #include "seampath/registration/icp.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "icp_internal.hpp"
@@ -94,7 +95,8 @@ tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, 
   res.converged = res.stop == StopReason::transform_converged || res.stop == StopReason::rmse_converged;
 
   const auto tc = Clock::now();
-  detail::find_correspondences(sample.points, sample.normals, T, scan, options.max_correspondence_mm, options.threads,
+  detail::find_correspondences(sample.points, sample.normals, T, scan, options.max_correspondence_mm,
+                                std::cos(options.max_normal_angle_deg * M_PI / 180), options.threads,
                                c);
   res.timing.correspondences_ms += ms_since(tc);
   res.correspondences = c.count;

@@ -55,8 +55,8 @@ std::vector<std::size_t> spatial_order(const std::vector<geom::Vec3>& pts) {
 }
 
 void find_correspondences(const std::vector<geom::Vec3>& pts, const std::vector<geom::Vec3>& normals,
-                          const Eigen::Isometry3d& T, const ScanSurface& scan, double gate_mm, unsigned threads,
-                          Correspondences& out) {
+                          const Eigen::Isometry3d& T, const ScanSurface& scan, double gate_mm, double min_normal_cos,
+                          unsigned threads, Correspondences& out) {
   const std::size_t n = pts.size();
   out.p.resize(n), out.q.resize(n), out.np.resize(n), out.nq.resize(n), out.d.resize(n), out.valid.resize(n);
   out.w.assign(n, 0.0);
@@ -72,6 +72,13 @@ void find_correspondences(const std::vector<geom::Vec3>& pts, const std::vector<
       out.valid[i] = m.found ? 1 : 0;
       out.np[i] = has_normals ? geom::Vec3(R * normals[i]) : geom::Vec3::Zero();
       if (!m.found) continue;
+      // Compatible normals only (Rusinkiewicz & Levoy 2001), where asked (IcpOptions::
+      // max_normal_angle_deg). Unsigned: a cloud's estimated normals have no known side.
+      if (has_normals && m.normal.squaredNorm() > 0.25 && out.np[i].squaredNorm() > 0.25 &&
+          std::abs(out.np[i].dot(m.normal)) < min_normal_cos * out.np[i].norm() * m.normal.norm()) {
+        out.valid[i] = 0;
+        continue;
+      }
       out.q[i] = m.point;
       out.nq[i] = m.normal;
       out.d[i] = m.distance_mm;

@@ -36,8 +36,8 @@ std::vector<std::size_t> spatial_order(const std::vector<geom::Vec3>& pts);
 
 // Each point moved by T and paired with the scan (ScanSurface::closest_tangent).
 void find_correspondences(const std::vector<geom::Vec3>& pts, const std::vector<geom::Vec3>& normals,
-                          const Eigen::Isometry3d& T, const ScanSurface& scan, double gate_mm, unsigned threads,
-                          Correspondences& out);
+                          const Eigen::Isometry3d& T, const ScanSurface& scan, double gate_mm, double min_normal_cos,
+                          unsigned threads, Correspondences& out);
 
 double rmse_of(const Correspondences& c);
 // Fills c.w from the kernel; returns the scale used.

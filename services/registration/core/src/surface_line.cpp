@@ -19,7 +19,10 @@ LineHit cross_mesh(const ScanSurface::Impl& s, const Vec3& p, const Vec3& d, dou
   LineHit best;
   for (const double sign : {1.0, -1.0}) {
     const raycast::RayHit h = s.rays->intersect(raycast::Ray{p, sign * d}, 0, search);
-    if (h.hit && (!best.hit || h.t < std::abs(best.t))) best = LineHit{true, sign * h.t, p + sign * h.t * d, h.normal};
+    if (h.hit && (!best.hit || h.t < std::abs(best.t))) {
+      best = LineHit{};
+      best.hit = true, best.t = sign * h.t, best.point = p + sign * h.t * d, best.normal = h.normal;
+    }
   }
   return best;
 }
@@ -37,7 +40,7 @@ LineHit ScanSurface::intersect_line(const Vec3& p, const Vec3& d, double search_
     for (const auto& f : found) out.push_back(f.first);
   };
   const cloud::LineProbe pr = cloud::probe_line_growing(s.cloud.points, s.cloud.normals, near, p, d, search_mm, probe);
-  if (pr.hit) return LineHit{true, pr.t, pr.point, pr.normal, pr.seam, pr.lateral_mm, {}};
+  if (pr.hit) return LineHit{true, pr.t, pr.point, pr.normal, pr.seam, pr.lateral_mm, {}, pr.covariance};
   if (s.mesh) {
     LineHit h = cross_mesh(s, p, d, search_mm);
     if (h.hit) return h;

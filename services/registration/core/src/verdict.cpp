@@ -18,6 +18,7 @@ const char* to_string(ReasonCode code) {
     case ReasonCode::no_control_points: return "no_control_points";
     case ReasonCode::not_registered: return "not_registered";
     case ReasonCode::unconstrained: return "unconstrained";
+    case ReasonCode::uncertain: return "uncertain";
   }
   return "unknown";
 }
@@ -65,6 +66,12 @@ VerdictResult decide(double global_rmse_mm, std::span<const TranslatedControlPoi
       std::snprintf(buf, sizeof buf, "control point %zu moved %.3f mm, more than the %.3f mm cap", k, p.deviation_mm,
                     o.max_correction_mm);
       add(ReasonCode::correction_cap, k, p.deviation_mm, o.max_correction_mm);
+    }
+    if (o.max_uncertainty_mm > 0 && p.uncertainty_mm > o.max_uncertainty_mm) {
+      std::snprintf(buf, sizeof buf,
+                    "control point %zu: the scan's noise leaves its place uncertain by %.3f mm across the seam (1σ), "
+                    "more than %.3f mm", k, p.uncertainty_mm, o.max_uncertainty_mm);
+      add(ReasonCode::uncertain, k, p.uncertainty_mm, o.max_uncertainty_mm);
     }
   }
   v.local_rmse_mm = found ? std::sqrt(sum2 / static_cast<double>(found)) : 0;

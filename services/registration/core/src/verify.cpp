@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "point_uncertainty.hpp"
+
 namespace seampath::registration {
 namespace {
 constexpr double kAcrossShare = 0.5;  // of a weak direction's motion at a control point, across the seam
@@ -39,6 +41,12 @@ tl::expected<VerifyResult, Error> verify(const geom::PointCloud& cad_sample, con
     cp.missed = true, cp.on_seam = false, cp.lateral_mm = 0;
     cp.translated = cp.registered, cp.approach += back, cp.retreat += back;
     cp.deviation_mm = 0, cp.offset_mm = 0, cp.surface_normal = geom::Vec3::Zero();
+  }
+  for (std::size_t k = 0; k < out.control_points.size() && k < control_points.size(); ++k) {
+    TranslatedControlPoint& cp = out.control_points[k];
+    if (cp.missed) continue;
+    cp.covariance = detail::point_covariance(cp, out.icp.conditioning);
+    cp.uncertainty_mm = detail::across_seam_sigma(cp.covariance, out.icp.T_scan_cad.linear() * control_points[k].q);
   }
   const bool registered = out.icp.stop != StopReason::no_overlap && out.residuals.used > 0;
   out.verdict = decide(registered ? out.residuals.stats.rmse_mm : std::numeric_limits<double>::quiet_NaN(),

@@ -42,6 +42,10 @@ struct LineProbe {
   bool seam = false;                // the point is on a corner line between two fitted planes
   double lateral_mm = 0;            // distance of the point from the line (0 unless seam)
   double radius_mm = 0;             // the cylinder that gave it
+  // Of point, mm², from the scan's noise in the fitted planes (their offsets' standard errors):
+  // along the line for a plane's crossing, across the corner line for a seam's point. What the
+  // line's own position adds (the registration's) is the caller's.
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   std::size_t points = 0;           // scan points in that cylinder
   int planes = 0;                   // planes fitted there
   std::string miss;                 // why nothing was found (empty on a hit)

@@ -38,6 +38,7 @@ struct PointOutcome {
   std::string reason;          // why it was missed (empty when measured)
   double across_mm = 0;        // distance across the seam from the true target
   double along_mm = 0;         // signed, along the seam
+  double uncertainty_mm = 0;   // the method's own 1σ across the seam (verify)
 };
 
 struct CaseOutcome {
@@ -50,6 +51,8 @@ struct CaseOutcome {
   bool along_constrained = true;     // no unconstrained translation along the seam was reported
   std::size_t decoded_points = 0;
   double pose_error_deg = 0, pose_error_mm = 0;  // registered vs true pose (offline)
+  int icp_iterations = 0;
+  std::string icp_stop;        // why ICP stopped
   double job_ms = 0;           // pick … verify, without the simulation
   [[nodiscard]] double coverage() const;    // share of control points measured
   [[nodiscard]] double max_across_mm() const;

@@ -41,6 +41,10 @@ struct TranslatedControlPoint {
   geom::Vec3 u = geom::Vec3::Zero();           // registered unit approach direction
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // R_T · frame, w ≥ 0
   geom::Vec3 surface_normal = geom::Vec3::Zero();  // scan normal at the hit
+  // Of translated, mm², from the scan's noise in the local fit (LineHit::covariance); verify adds
+  // the registration's share and reports uncertainty_mm, its 1σ across the seam.
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  double uncertainty_mm = 0;
 };
 
 // Errors: non_rigid_transform / non_finite (field "transform"), invalid_options (search ≤ 0),

@@ -29,6 +29,12 @@ struct IcpOptions {
   IcpMethod method = IcpMethod::point_to_plane;
   int max_iterations = 50;
   double max_correspondence_mm = 10;  // gate: farther pairs are not correspondences
+  // The final pass at the returned pose (fitness, RMSE, conditioning) counts no pair whose CAD
+  // and scan normals differ more than this (180: no check): a CAD side face the scanner did not
+  // see, paired with the top face's points beside its edge, would claim to fix the part's
+  // sideways place. The iterations keep such pairs: on a real scan they hold a direction that
+  // nothing else fixes near the nominal placement instead of letting it drift.
+  double max_normal_angle_deg = 60;
   // Huber by default: Tukey gives zero weight to a consistent minority of pairs (the one face
   // that fixes a direction, while it is still a few mm off) and can stop short of the optimum.
   RobustKernel kernel = RobustKernel::huber;

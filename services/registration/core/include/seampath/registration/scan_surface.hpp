@@ -58,6 +58,8 @@ struct LineHit {
   bool seam = false;        // on the corner line of two planes fitted to the scan points
   double lateral_mm = 0;    // |point − its foot on the line| (seam only)
   std::string miss;         // why there is no hit
+  // Of point, mm², from the scan's noise (cloud::LineProbe::covariance); zero from a mesh's triangle.
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
 };
 
 class ScanSurface {

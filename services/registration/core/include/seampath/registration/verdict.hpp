@@ -16,6 +16,11 @@ struct VerdictOptions {
   double global_rmse_mm = 0.5;
   double local_rmse_mm = 0.5;
   double max_correction_mm = 5;  // a control point moved further is not trusted
+  // A measured control point whose place the scan's noise leaves more uncertain than this across
+  // the seam (1σ, TranslatedControlPoint::uncertainty_mm) is not trusted; 0: no check. On the
+  // view sweep's stripe scans the median error is 1.3 × this σ (docs/view-sweep.md), so 0.07 mm
+  // keeps a proceeding weld within 0.2 mm.
+  double max_uncertainty_mm = 0.07;
 };
 
 enum class Verdict { proceed, flagged };
@@ -27,6 +32,7 @@ enum class ReasonCode {
   no_control_points,
   not_registered,    // global RMSE not finite (registration found no overlap)
   unconstrained,     // the scan does not fix the pose in a direction that moves control points across the seam
+  uncertain,         // the scan's noise leaves one control point's place uncertain beyond max_uncertainty_mm
 };
 const char* to_string(Verdict verdict);
 const char* to_string(ReasonCode code);
