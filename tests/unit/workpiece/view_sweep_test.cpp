@@ -63,6 +63,31 @@ TEST(ViewSweep, SeenSeamsAreMeasuredAcrossEveryJointAndView) {
   }
 }
 
+// Image noise σ 8: this scanner's short baseline (Ds 50 at 600 mm) turns it into ~0.4 mm of
+// depth noise a point, too much for 0.2 mm everywhere. Whatever the view, a case either meets
+// every criterion or is flagged (the scan's noise named in an `uncertain` reason where that is
+// why): never a wrong proceed.
+TEST(ViewSweep, NoisyImagesProceedOnlyWhereTheyMeetTheCriteria) {
+  std::uint64_t seed = 300;
+  int uncertain = 0;
+  for (JointType t : {JointType::tee, JointType::lap, JointType::outside_corner}) {
+    for (const sweep::ScanView v : {sweep::ScanView{45, 0, 90}, sweep::ScanView{65, 30, 90}, sweep::ScanView{65, -30, 90}}) {
+      const sweep::SweepCase c = make(t, false, v, 8, seed++);
+      const sweep::CaseOutcome o = sweep::run_case(c);
+      print(c, o);
+      SCOPED_TRACE(label(c));
+      for (const auto& r : o.reasons) uncertain += r.find("the scan's noise leaves") != std::string::npos;
+      if (o.verdict != "proceed") continue;
+      EXPECT_EQ(o.coverage(), 1.0);
+      EXPECT_LE(o.max_across_mm(), 0.2);
+      if (o.along_constrained) {
+        EXPECT_LE(o.max_along_mm(), 0.5);
+      }
+    }
+  }
+  EXPECT_GT(uncertain, 0);  // the reason is given where it applies
+}
+
 // The butt joint from straight-on views (its seam is a gap in one plane: across the seam only
 // the plates' edges place it, see docs/view-sweep.md for the views where that fails).
 TEST(ViewSweep, ButtJointFromStraightOnViews) {
