@@ -8,7 +8,8 @@
 #      and the RAPID program's weld robtargets are those points;
 #   2. the skewed part is flagged and exports nothing;
 #   3. online mode (no CAD) produces a path on the scan;
-#   4. the registration service killed mid-job and restarted: the job finishes;
+#   4. the registration service killed before the job reaches verify, restarted while verify is
+#      retried: the job finishes;
 #   5. the orchestrator killed with SIGKILL mid-job and restarted: every job finishes, none lost;
 #   6. 50 jobs submitted at once all finish;
 #   7. an upload interrupted half-way leaves no artifact.
@@ -129,15 +130,14 @@ else
   fail "online mode: $(jq -c '{state, error, steps: [.steps[] | {name, state}]}' <<<"$job")"
 fi
 
-# 4. The registration service killed mid-job, restarted on its port while verify is retried.
+# 4. The registration service killed (SIGKILL) before the job reaches verify, restarted on its
+# port while verify is retried. (Killed once the job had started, the whole job could finish
+# first on a fast machine: a verify step takes ~50 ms.)
 reg_pid="$(cat "$run_dir/registration.pid")"
 argv_of "$reg_pid" "${SEAMPATH_REGISTRATION_URL##*:}"
-id="$(submit "$request")"
-for _ in $(seq 1 200); do
-  [[ $(call GET "$orch/v1/jobs/$id" | jq -r '.steps[] | select(.name == "scan_0") | .state') != pending ]] && break
-  sleep 0.02
-done
 kill -KILL "$reg_pid"
+while kill -0 "$reg_pid" 2>/dev/null; do sleep 0.01; done
+id="$(submit "$request")"
 for _ in $(seq 1 400); do  # until verify has failed once against the dead port
   [[ $(call GET "$orch/v1/jobs/$id" | jq -r '.steps[] | select(.name == "verify") | .attempt') -ge 2 ]] && break
   sleep 0.02
@@ -146,7 +146,7 @@ done
 extra_pids+=($!)
 job="$(wait_job "$id")"
 if jq -e '.state == "succeeded" and ((.steps[] | select(.name == "verify") | .attempt) >= 2)' <<<"$job" >/dev/null; then
-  pass "registration killed mid-job and restarted: the job finished ($(jq -c '.steps[] | select(.name == "verify") | {attempt}' <<<"$job"))"
+  pass "registration killed before verify and restarted: the job finished ($(jq -c '.steps[] | select(.name == "verify") | {attempt}' <<<"$job"))"
 else
   fail "registration restart: $(jq -c '{state, error, verify: (.steps[] | select(.name == "verify"))}' <<<"$job")"
 fi

@@ -3,7 +3,7 @@
 // along its approach vector onto the scan; online picking on a scan). Stripe scans leave gaps
 // of several millimetres between stripes and often no triangles at a seam's corner, so the
 // surface is fitted, not meshed: the points within `radius` of the line are split into up to
-// three planes (sequential RANSAC, each refined by PCA on its inliers), and the line is crossed
+// four planes (sequential RANSAC, each refined by PCA on its inliers), and the line is crossed
 // with them. Two planes meeting at an angle form a corner: the line enters the material at the
 // first of their crossings where the corner is concave (a fillet), at the last where it is
 // convex (an outside corner). Where the corner line (the seam) passes within seam_capture_mm
@@ -23,7 +23,9 @@ namespace seampath::cloud {
 struct LineProbeOptions {
   double radius_mm = 3;            // first radius of the cylinder about the line …
   double max_radius_mm = 24;       // … doubled up to this while no surface is found (sparse stripes)
-  double plane_tolerance_mm = 0.3; // a point this close to a plane is one of its inliers (at most: the band narrows to 3 × the plane's RMS, ≥ 0.2 mm)
+  // A point this close to a plane hypothesis is one of its inliers; refined, the band follows the
+  // plane's noise (3σ, 0.2–1.2 mm), and a plane that fails its checks so is tried within this alone.
+  double plane_tolerance_mm = 0.3;
   std::size_t min_plane_points = 6;
   // A plane's inliers must span an area, not one stripe's line: their RMS spread across their
   // main axis at least min_spread_mm and min_spread_ratio × the cylinder's radius.
