@@ -64,6 +64,7 @@ int one_case(char** a, int n) {
   row(c, o, "case");
   std::printf("decoded %zu points; pose error %.4f° %.4f mm; ICP %d iterations, %s; %s\n", o.decoded_points, o.pose_error_deg,
               o.pose_error_mm, o.icp_iterations, o.icp_stop.c_str(), o.failure.c_str());
+  std::printf("%s\n", o.residuals.c_str());
   for (std::size_t k = 0; k < o.points.size(); ++k)
     std::printf("  cp %zu: %s across %.3f (1σ %.3f) along %+.3f %s\n", k, o.points[k].missed ? "missed" : "measured",
                 o.points[k].across_mm, o.points[k].uncertainty_mm, o.points[k].along_mm, o.points[k].reason.c_str());

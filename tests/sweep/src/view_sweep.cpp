@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "seampath/cad/picking.hpp"
@@ -241,6 +242,13 @@ CaseOutcome run_case(const SweepCase& sc) {
   const auto err = registration::pose_difference(r.icp.T_scan_cad * T_nominal, T_true);
   out.pose_error_deg = err[0], out.pose_error_mm = err[1];
   out.icp_iterations = r.icp.iterations, out.icp_stop = r.icp.stop_message;
+  {
+    const auto& g = r.residuals;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "residuals: rmse %.3f mean %.3f median %.3f p95 %.3f max %.3f mm, %zu used, %zu excluded",
+                  g.stats.rmse_mm, g.stats.mean_mm, g.stats.median_mm, g.stats.p95_mm, g.stats.max_mm, g.used, g.excluded);
+    out.residuals = buf;
+  }
   for (std::size_t k = 0; k < r.control_points.size(); ++k) {
     const auto& cp = r.control_points[k];
     PointOutcome po;

@@ -75,5 +75,45 @@ TEST_P(StripeScan, ControlPointBetweenStripes) {
 
 INSTANTIATE_TEST_SUITE_P(WithAndWithoutNormals, StripeScan, ::testing::Values(true, false));
 
+// Stripes 20 mm apart on z = 0 whose points carry normals tilted `tilt_deg` about x, their own
+// direction (a stripe
+// scan's guess where its neighbours across lie on another face), against a CAD sample of the
+// plane with its true normal, 0.5–9.5 mm beside the stripes: the registered CAD lies exactly on
+// the scanned plane, so every residual is the points' noise (σ 0.02 mm).
+double tilted_normals_rmse(double tilt_deg) {
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> N(0, 0.02);
+  const double t = tilt_deg * M_PI / 180;
+  geom::PointCloud scan;
+  for (double y = 0; y <= 100; y += 20)
+    for (double x = 0; x <= 100; x += 0.3) {
+      scan.points.emplace_back(x, y + N(rng), N(rng));
+      scan.normals.emplace_back(0, -std::sin(t), std::cos(t));
+    }
+  const auto surface = ScanSurface::from_cloud(scan, {.max_lateral_mm = 12});
+  EXPECT_TRUE(surface);
+  std::vector<Vec3> cad, normals;
+  for (double x = 10; x <= 90; x += 1.7)
+    for (double y = 20.5; y < 30; y += 1) cad.emplace_back(x, y, 0), normals.push_back(Vec3::UnitZ());
+  const auto r = surface_residuals(cad, Eigen::Isometry3d::Identity(), *surface, {.gate_mm = 12}, normals);
+  EXPECT_TRUE(r);
+  std::printf("scan normals tilted %.0f°: rmse %.4f mm over %zu samples\n", tilt_deg, r->stats.rmse_mm, r->used);
+  EXPECT_EQ(r->excluded, 0u);
+  return r->stats.rmse_mm;
+}
+
+// A scan plane tilted 40° from the CAD's would put a sample 5 mm beside the stripe 3 mm off; the
+// nearest scan point's distance from the CAD's tangent plane says 0.02. Within 15° the plane is
+// trusted (it averages its points' noise): tilted 10°, a sample d mm beside its stripe is
+// d·sin 10° from it, and the RMS over the samples (d = 0.5 … 9.5) is that of those figures.
+TEST(Residuals, ScanNormalsFarFromTheCadsDoNotMakeTheFitLookWorse) {
+  EXPECT_LT(tilted_normals_rmse(40), 0.05);
+  EXPECT_LT(tilted_normals_rmse(0), 0.05);
+  double sum2 = 0;
+  int n = 0;
+  for (double d = 0.5; d < 10; d += 1) sum2 += std::pow(d * std::sin(10 * M_PI / 180), 2), ++n;
+  EXPECT_NEAR(tilted_normals_rmse(10), std::sqrt(sum2 / n), 0.05);
+}
+
 }  // namespace
 }  // namespace seampath::registration

@@ -11,6 +11,9 @@
 #include "validation.hpp"
 
 namespace seampath::registration {
+namespace {
+constexpr double kPlaneTrustCos = 0.966;  // 15°: a scan plane tilted more from the CAD's is not its data
+}  // namespace
 
 ResidualStats residual_stats(const std::vector<double>& distances_mm) {
   std::vector<double> d;
@@ -50,6 +53,9 @@ tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::
   // in input order). Results go back to the input order.
   const std::vector<std::size_t> order = detail::spatial_order(points);
   const bool check_normals = normals.size() == points.size() && options.max_normal_angle_deg < 180;
+  // The scan points themselves are the data on a plain cloud (a mesh's triangles and surfels are
+  // surfaces of their own, matched exactly).
+  const bool use_cad_normal = check_normals && !scan.has_mesh() && scan.surfel_count() == 0;
   const double min_cos = std::cos(options.max_normal_angle_deg * M_PI / 180);
   // Each query is hinted with the last match's nearest scan point (ScanSurface::closest): in
   // Morton order that is usually a neighbour's, so most queries skip the k-d tree.
@@ -61,8 +67,18 @@ tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::
       if (!m.found) continue;
       hint = m.nearest;
       // Scan normals face the sensor, CAD normals out of the part: the same face agrees in sign.
-      if (check_normals && (T_scan_cad.linear() * normals[i]).dot(m.normal) < min_cos * normals[i].norm()) continue;
+      const geom::Vec3 n_cad = check_normals ? geom::Vec3(T_scan_cad.linear() * normals[i]) : geom::Vec3::Zero();
+      if (check_normals && n_cad.dot(m.normal) < min_cos * normals[i].norm()) continue;
       r.distance_mm[i] = m.distance_mm;
+      // On a plain cloud the match is the foot on the nearest points' plane, whose normal comes
+      // from the scan: where stripes lie far apart and a point's neighbours across are on
+      // another face, that normal is a guess (40° off on stripes oblique to a seam), and a sample
+      // 5 mm beside the stripe then looks millimetres off. Where the two normals differ by more
+      // than kPlaneTrustDeg, the nearest scan point's distance from the CAD's own tangent plane
+      // there is what the scan says about the CAD (a single point: noisier than the plane, which
+      // averages its neighbours, so only there).
+      if (use_cad_normal && n_cad.squaredNorm() > 0.25 && n_cad.normalized().dot(m.normal) < kPlaneTrustCos)
+        r.distance_mm[i] = std::abs(n_cad.normalized().dot(scan.cloud().points[m.nearest] - T_scan_cad * points[i]));
     }
   });
   for (const double x : r.distance_mm) (std::isnan(x) ? r.excluded : r.used)++;

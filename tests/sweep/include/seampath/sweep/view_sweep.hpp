@@ -51,6 +51,7 @@ struct CaseOutcome {
   bool along_constrained = true;     // no unconstrained translation along the seam was reported
   std::size_t decoded_points = 0;
   double pose_error_deg = 0, pose_error_mm = 0;  // registered vs true pose (offline)
+  std::string residuals;       // the global residuals' statistics, in words
   int icp_iterations = 0;
   std::string icp_stop;        // why ICP stopped
   double job_ms = 0;           // pick … verify, without the simulation
