@@ -1,7 +1,9 @@
 // Contract of POST /v1/verify (issue 5 points 2–5): a sound part proceeds with its control points
 // where T puts them, a shelf 1.5 mm off moves its control point 1.5 mm and flags the part naming
 // it, no overlap is a flagged result, and bad control points are problems that name them.
+#include <algorithm>
 #include <numbers>
+#include <random>
 
 #include "registration_fixture.hpp"
 #include "seampath/path/tool_frames.hpp"
@@ -214,6 +216,59 @@ TEST_F(Verify, AControlPointTheScannerCannotSeeIsMissedWithItsReason) {
   auto r = post("/v1/verify", body.dump());
   ASSERT_TRUE(is_problem(r, 422));
   EXPECT_EQ(nlohmann::json::parse(r.body)["errors"][0]["pointer"], "/control_point_visibility/1");
+}
+
+// uncertainty_mm is each measured point's 1σ across the seam from the scan's noise: small at
+// σ 0.02 mm, 2–6 × larger with 4 × the noise (2.4 and 3.6 here: the probe's cylinder and the
+// pose's share do not scale alike), and a reason (kind uncertain, naming its point
+// and threshold) once above thresholds.max_uncertainty_mm; a negative limit is a 422 at it.
+TEST_F(Verify, EachMeasuredPointSaysHowWellTheScanPlacesIt) {
+  auto noisy_request = [&](double sigma) {
+    geom::PointCloud scan = sample(plates(), 1.5, 0.4);
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> g(0, sigma);
+    for (std::size_t i = 0; i < scan.points.size(); ++i) scan.points[i] += g(rng) * scan.normals[i];
+    nlohmann::json body = request(plates(), known_T());
+    body["scan"] = {{"cloud", store(cloud::encode_ply(geom::transformed(scan, known_T())))}};
+    return body;
+  };
+  auto uncertainties = [](const nlohmann::json& out) {
+    std::vector<double> u;
+    for (const auto& cp : out["control_points"]) u.push_back(cp.at("uncertainty_mm").get<double>());
+    return u;
+  };
+  const auto low = uncertainties(verify(noisy_request(0.02)));
+  auto body = noisy_request(0.08);
+  const auto out = verify(body);
+  const auto high = uncertainties(out);
+  std::printf("uncertainty at σ 0.02: %.4f %.4f mm; at σ 0.08: %.4f %.4f mm\n", low.at(0), low.at(1), high.at(0), high.at(1));
+  ASSERT_EQ(low.size(), 2u);
+  ASSERT_EQ(high.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_GT(low[k], 0.0);
+    EXPECT_LT(low[k], 0.07);
+    EXPECT_GT(high[k] / low[k], 2.0);
+    EXPECT_LT(high[k] / low[k], 6.0);
+  }
+  EXPECT_EQ(out["verdict"], "proceed") << out["reasons"];
+
+  body["thresholds"] = {{"max_uncertainty_mm", 0.5 * std::min(high[0], high[1])}};
+  const auto strict = verify(body);
+  EXPECT_EQ(strict["verdict"], "flagged");
+  int uncertain = 0;
+  for (const auto& r : strict["reasons"]) {
+    if (r["kind"] != "uncertain") continue;
+    ++uncertain;
+    EXPECT_EQ(r["threshold"], "max_uncertainty_mm");
+    EXPECT_DOUBLE_EQ(r["value"].get<double>(), high[r["control_point"].get<std::size_t>()]);
+  }
+  EXPECT_EQ(uncertain, 2);
+
+  body["thresholds"] = {{"max_uncertainty_mm", -0.1}};
+  auto r = post("/v1/verify", body.dump());
+  ASSERT_TRUE(is_problem(r, 422));
+  EXPECT_EQ(nlohmann::json::parse(r.body)["errors"][0]["pointer"], "/thresholds/max_uncertainty_mm");
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 // measured), the worst across- and along-seam error of the translated points against where the
 // picks' targets really are, the verdict, and the time of the job's steps (pick … verify, the
 // decode included, the simulation not). Usage: bench_view_sweep [--quick]
-//   or bench_view_sweep --case JOINT BLOCK ELEVATION AZIMUTH STRIPE SIGMA DEG MM SEED [shift|tilt]
+//   or bench_view_sweep --case JOINT BLOCK ELEVATION AZIMUTH STRIPE SIGMA DEG MM SEED [shift|tilt|online]
 //   for one case with every control point's outcome (JOINT tee|lap|outside_corner|butt, BLOCK 0|1).
 #include <algorithm>
 #include <cmath>
@@ -59,7 +59,8 @@ int one_case(char** a, int n) {
   c.views = {{std::atof(a[2]), std::atof(a[3]), std::atof(a[4])}};
   c.noise_sigma = std::atof(a[5]), c.offset_deg = std::atof(a[6]), c.offset_mm = std::atof(a[7]);
   c.seed = std::strtoull(a[8], nullptr, 10);
-  if (n > 9) (std::strcmp(a[9], "shift") == 0 ? c.joint.shift_mm : c.joint.tilt_deg) = std::strcmp(a[9], "shift") == 0 ? 1 : 2;
+  if (n > 9 && std::strcmp(a[9], "online") == 0) c.online = true;
+  else if (n > 9) (std::strcmp(a[9], "shift") == 0 ? c.joint.shift_mm : c.joint.tilt_deg) = std::strcmp(a[9], "shift") == 0 ? 1 : 2;
   const auto o = sweep::run_case(c);
   row(c, o, "case");
   std::printf("decoded %zu points; pose error %.4f° %.4f mm; ICP %d iterations, %s; %s\n", o.decoded_points, o.pose_error_deg,
