@@ -74,6 +74,7 @@ nlohmann::json encode_control_point(std::size_t index, const TranslatedControlPo
   if (!p.missed) j["surface_normal"] = geom::encode_point(p.surface_normal), j["uncertainty_mm"] = p.uncertainty_mm;
   if (p.missed && !p.miss_reason.empty()) j["miss_reason"] = p.miss_reason;
   if (p.on_seam) j["on_seam"] = true, j["lateral_mm"] = p.lateral_mm;
+  if (p.on_model_faces) j["on_model_faces"] = true;
   return j;
 }
 

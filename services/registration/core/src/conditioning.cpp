@@ -20,6 +20,7 @@ namespace seampath::registration::detail {
 
 namespace {
 constexpr double kNoiseFloorMm = 0.02;  // exact synthetic data must not look infinitely precise
+constexpr double kMinSupport = 20;      // pairs a direction needs behind it to count as fixed
 
 std::string vec_text(const geom::Vec3& v) {
   char buf[96];
@@ -65,9 +66,19 @@ Conditioning conditioning_of(const Correspondences& c, const WeakThresholds& wea
     const double lambda = std::max(out.eigenvalues(k), 0.0);
     out.expected_error_mm(k) = lambda > 0 ? out.noise_mm / std::sqrt(wsum * lambda) : std::numeric_limits<double>::infinity();
   }
+  Eigen::Matrix<double, 6, 1> s1 = Eigen::Matrix<double, 6, 1>::Zero(), s2 = Eigen::Matrix<double, 6, 1>::Zero();
+  for (std::size_t i = 0; i < c.p.size(); ++i) {
+    if (!(c.w[i] > 0)) continue;
+    const geom::Vec3& n = c.np[i].squaredNorm() > 0.25 ? c.np[i] : c.nq[i];
+    Eigen::Matrix<double, 6, 1> J;
+    J << (c.p[i] - centre).cross(n) / L, n;
+    const Eigen::Matrix<double, 6, 1> a2 = (out.eigenvectors.transpose() * J).array().square();
+    s1 += c.w[i] * a2, s2 += c.w[i] * c.w[i] * a2.cwiseProduct(a2);
+  }
+  for (int k = 0; k < 6; ++k) out.support(k) = s2(k) > 0 ? s1(k) * s1(k) / s2(k) : 0;
   for (int k = 0; k < 6; ++k) {
     const double ratio = top > 0 ? std::max(out.eigenvalues(k), 0.0) / top : 0;
-    if (ratio >= weak.ratio && out.expected_error_mm(k) <= weak.mm) break;
+    if (ratio >= weak.ratio && out.expected_error_mm(k) <= weak.mm && out.support(k) >= kMinSupport) break;
     const Eigen::Matrix<double, 6, 1> v = out.eigenvectors.col(k);
     WeakDirection w;
     w.translation = v.tail<3>().norm() >= v.head<3>().norm();
@@ -77,8 +88,11 @@ Conditioning conditioning_of(const Correspondences& c, const WeakThresholds& wea
     w.index = k;
     w.expected_error_mm = out.expected_error_mm(k);
     w.expected_error_deg = w.expected_error_mm / L * 180 / M_PI;
-    char buf[96];
-    if (w.translation)
+    w.support = out.support(k);
+    char buf[128];
+    if (out.support(k) < kMinSupport)
+      std::snprintf(buf, sizeof buf, " (seen by about %.0f pair%s only)", out.support(k), out.support(k) < 1.5 ? "" : "s");
+    else if (w.translation)
       std::snprintf(buf, sizeof buf, " (expected error %.3g mm from the scan's noise)", w.expected_error_mm);
     else
       std::snprintf(buf, sizeof buf, " (expected error %.3g° from the scan's noise)", w.expected_error_deg);

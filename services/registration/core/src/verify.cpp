@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "model_faces.hpp"
 #include "point_uncertainty.hpp"
 
 namespace seampath::registration {
@@ -26,7 +27,9 @@ tl::expected<VerifyResult, Error> verify(const geom::PointCloud& cad_sample, con
   auto residuals = surface_residuals(cad_sample.points, out.icp.T_scan_cad, scan, {gate, options.icp.threads}, cad_sample.normals);
   if (!residuals) return tl::unexpected(residuals.error());
   out.residuals = std::move(*residuals);
-  auto moved = translate_control_points(control_points, out.icp.T_scan_cad, scan, options.control_points);
+  std::vector<std::vector<ModelFace>> faces;
+  for (const auto& cp : control_points) faces.push_back(detail::model_faces_at(cp.weld, cad_sample, out.icp.T_scan_cad));
+  auto moved = translate_control_points(control_points, out.icp.T_scan_cad, scan, options.control_points, faces);
   if (!moved) return tl::unexpected(moved.error());
   out.control_points = std::move(*moved);
   // A point the scanner could not see is missed whatever the scan has near its line: what lies
@@ -38,7 +41,7 @@ tl::expected<VerifyResult, Error> verify(const geom::PointCloud& cad_sample, con
     cp.miss_reason = why;
     if (cp.missed) continue;
     const geom::Vec3 back = cp.registered - cp.translated;
-    cp.missed = true, cp.on_seam = false, cp.lateral_mm = 0;
+    cp.missed = true, cp.on_seam = false, cp.on_model_faces = false, cp.lateral_mm = 0;
     cp.translated = cp.registered, cp.approach += back, cp.retreat += back;
     cp.deviation_mm = 0, cp.offset_mm = 0, cp.surface_normal = geom::Vec3::Zero();
   }

@@ -30,6 +30,7 @@ struct TranslatedControlPoint {
   bool missed = true;          // no scan surface crossed within search_mm
   std::string miss_reason;     // why, when missed
   bool on_seam = false;        // moved to the corner line of two planes fitted to the scan
+  bool on_model_faces = false; // measured with the CAD's faces there moved onto the scan (its points fixed no plane)
   double lateral_mm = 0;       // on a seam: its distance from the registered approach line
   geom::Vec3 cad = geom::Vec3::Zero();         // p2 as given
   geom::Vec3 registered = geom::Vec3::Zero();  // T·p2
@@ -49,8 +50,12 @@ struct TranslatedControlPoint {
 
 // Errors: non_rigid_transform / non_finite (field "transform"), invalid_options (search ≤ 0),
 // non_finite or zero u (field "control_points[k]").
+// faces: per control point, the registered CAD's faces there (optional): where the scan's points
+// around a line fix no plane, the point is measured on those faces moved onto the scan
+// (ScanSurface::intersect_line_on_faces) rather than missed.
 tl::expected<std::vector<TranslatedControlPoint>, Error> translate_control_points(
     std::span<const path::ControlPointFrames> points, const Eigen::Isometry3d& T_scan_cad,
-    const ScanSurface& scan, const ControlPointOptions& options = {});
+    const ScanSurface& scan, const ControlPointOptions& options = {},
+    std::span<const std::vector<ModelFace>> faces = {});
 
 }  // namespace seampath::registration

@@ -86,6 +86,7 @@ struct WeakDirection {
   double ratio = 0;          // λ / λmax
   double expected_error_mm = 0;   // σ/√(Σw·λ): what the scan's noise leaves along it
   double expected_error_deg = 0;  // the same for a rotation, in degrees
+  double support = 0;        // the effective number of pairs that say anything along it
   int index = 0;             // its column in Conditioning::eigenvectors
   std::string description;   // "translation along [1.000, 0.000, 0.000] (expected error 3.2 mm …)"
 };
@@ -99,6 +100,10 @@ struct Conditioning {
   double length_scale_mm = 0;  // L: RMS distance of the sample from its centroid
   double noise_mm = 0;         // σ: the pairs' weighted RMS distance (at least 0.02 mm)
   Eigen::Matrix<double, 6, 1> expected_error_mm = Eigen::Matrix<double, 6, 1>::Zero();  // per eigenvector
+  // Per eigenvector, the effective number of pairs behind its information, (Σ w·a²)² / Σ w²·a⁴
+  // with a = J·v: a direction only a handful of pairs see is not fixed, whatever σ/√(Σw·λ) says
+  // (one pair on a plate's end face, itself a few mm off, "fixed" a slide along a seam).
+  Eigen::Matrix<double, 6, 1> support = Eigen::Matrix<double, 6, 1>::Zero();
   geom::Vec3 centre = geom::Vec3::Zero();
   std::vector<WeakDirection> weak;  // the weak ones (IcpOptions::weak_direction_mm), weakest first
 };

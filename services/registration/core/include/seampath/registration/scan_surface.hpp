@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 
@@ -62,6 +63,12 @@ struct LineHit {
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
 };
 
+// A face of the registered CAD at a control point: the plane normal·x = offset (normal unit).
+struct ModelFace {
+  geom::Vec3 normal = geom::Vec3::UnitZ();
+  double offset = 0;
+};
+
 class ScanSurface {
  public:
   // A cloud (normals optional). Errors: empty_input, too_few_points, non_finite (field names the point).
@@ -91,6 +98,13 @@ class ScanSurface {
   // radius_mm 0: the scan's spacing (at least 1 mm).
   [[nodiscard]] LineHit intersect_line(const geom::Vec3& p, const geom::Vec3& d, double search_mm,
                                        cloud::LineProbeOptions probe = {.radius_mm = 0}) const;
+  // The same where the scan's points fix no plane of their own (one stripe on a face, a face seen
+  // at grazing incidence): the CAD's faces there (registered, one or two) keep their normals and
+  // are each moved along it to the scan points near the line that lie on it (within 3 mm, normals
+  // within 30°, clear of the other face); the line meets the moved face, or at two faces the
+  // result is their corner line's point nearest to it (seam). Needs 6 points a face.
+  [[nodiscard]] LineHit intersect_line_on_faces(const geom::Vec3& p, const geom::Vec3& d, double search_mm,
+                                                std::span<const ModelFace> faces) const;
 
   [[nodiscard]] const geom::PointCloud& cloud() const;   // scan points (mesh vertices) as given, mm
   [[nodiscard]] std::size_t surfel_count() const;        // 0: the points are used as they are
