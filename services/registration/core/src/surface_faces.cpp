@@ -119,6 +119,8 @@ LineHit ScanSurface::intersect_line_on_faces(const Vec3& p, const Vec3& d, doubl
         }
       }
     }
+    // One of two faces found: a wider cylinder may reach the other's points.
+    if (faces.size() == 2 && fit[0].ok != fit[1].ok && r < kMaxRadiusMm) continue;
     // Otherwise the face the line meets most squarely among those found.
     int best = -1;
     for (std::size_t k = 0; k < faces.size(); ++k)
