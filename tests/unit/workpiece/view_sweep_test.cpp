@@ -88,6 +88,32 @@ TEST(ViewSweep, NoisyImagesProceedOnlyWhereTheyMeetTheCriteria) {
   EXPECT_GT(uncertain, 0);  // the reason is given where it applies
 }
 
+// Views turned 60° along the seam and stripes oblique to it (45°), σ 2: where such a case
+// proceeds it meets every criterion, and at least a third of them proceed (with 45° stripes the
+// scan's normals are often guesses and some faces hold one stripe: docs/view-sweep.md).
+TEST(ViewSweep, TurnedViewsAndObliqueStripesProceedOnlyWhereRight) {
+  std::uint64_t seed = 400;
+  int proceed = 0, cases = 0;
+  for (JointType t : {JointType::tee, JointType::lap, JointType::outside_corner}) {
+    for (const sweep::ScanView v : {sweep::ScanView{45, 60, 90}, sweep::ScanView{45, -60, 90}, sweep::ScanView{30, -60, 90},
+                                    sweep::ScanView{45, 0, 45}, sweep::ScanView{65, -30, 45}}) {
+      const sweep::SweepCase c = make(t, true, v, 2, seed++);
+      const sweep::CaseOutcome o = sweep::run_case(c);
+      print(c, o);
+      SCOPED_TRACE(label(c));
+      ++cases;
+      if (o.verdict != "proceed") continue;
+      ++proceed;
+      EXPECT_EQ(o.coverage(), 1.0);
+      EXPECT_LE(o.max_across_mm(), 0.2);
+      if (o.along_constrained) {
+        EXPECT_LE(o.max_along_mm(), 0.5);
+      }
+    }
+  }
+  EXPECT_GE(3 * proceed, cases);
+}
+
 // The butt joint from straight-on views (its seam is a gap in one plane: across the seam only
 // the plates' edges place it, see docs/view-sweep.md for the views where that fails).
 TEST(ViewSweep, ButtJointFromStraightOnViews) {
