@@ -13,6 +13,7 @@
 namespace seampath::registration {
 namespace {
 constexpr double kPlaneTrustCos = 0.966;  // 15°: a scan plane tilted more from the CAD's is not its data
+constexpr std::size_t kNearPoints = 8;
 }  // namespace
 
 ResidualStats residual_stats(const std::vector<double>& distances_mm) {
@@ -74,11 +75,15 @@ tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::
       // from the scan: where stripes lie far apart and a point's neighbours across are on
       // another face, that normal is a guess (40° off on stripes oblique to a seam), and a sample
       // 5 mm beside the stripe then looks millimetres off. Where the two normals differ by more
-      // than kPlaneTrustDeg, the nearest scan point's distance from the CAD's own tangent plane
-      // there is what the scan says about the CAD (a single point: noisier than the plane, which
-      // averages its neighbours, so only there).
-      if (use_cad_normal && n_cad.squaredNorm() > 0.25 && n_cad.normalized().dot(m.normal) < kPlaneTrustCos)
-        r.distance_mm[i] = std::abs(n_cad.normalized().dot(scan.cloud().points[m.nearest] - T_scan_cad * points[i]));
+      // than 15°, the nearest scan points' distance from the CAD's own tangent plane
+      // there is what the scan says about the CAD (noisier than the plane, which averages its
+      // neighbours, so only there).
+      // (The median of the nearest few, not one point: a median of 8 averages much of the noise
+      // and ignores the odd point of another face.)
+      if (use_cad_normal && n_cad.squaredNorm() > 0.25 && n_cad.normalized().dot(m.normal) < kPlaneTrustCos) {
+        const double off = scan.median_offset(T_scan_cad * points[i], n_cad.normalized(), kNearPoints, options.gate_mm);
+        if (std::isfinite(off)) r.distance_mm[i] = std::abs(off);
+      }
     }
   });
   for (const double x : r.distance_mm) (std::isnan(x) ? r.excluded : r.used)++;

@@ -3,6 +3,7 @@
 // face's offset along its normal, not its tilt, and the registered CAD knows the tilt.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "surface_impl.hpp"
@@ -141,6 +142,19 @@ LineHit ScanSurface::intersect_line_on_faces(const Vec3& p, const Vec3& d, doubl
     if (r >= kMaxRadiusMm) break;
   }
   return miss;
+}
+
+double ScanSurface::median_offset(const Vec3& p, const Vec3& n, std::size_t k, double radius_mm) const {
+  const Impl& s = *impl_;
+  constexpr std::size_t kMaxK = Impl::kMaxK;
+  std::size_t idx[kMaxK];
+  double d2[kMaxK];
+  const std::size_t found = s.knn_within(p, std::min(k, kMaxK), radius_mm, idx, d2);
+  if (found == 0) return std::numeric_limits<double>::quiet_NaN();
+  double e[kMaxK];
+  for (std::size_t j = 0; j < found; ++j) e[j] = n.dot(s.cloud.points[idx[j]] - p);
+  std::nth_element(e, e + found / 2, e + found);
+  return e[found / 2];
 }
 
 }  // namespace seampath::registration

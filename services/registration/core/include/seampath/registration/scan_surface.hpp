@@ -106,6 +106,10 @@ class ScanSurface {
   [[nodiscard]] LineHit intersect_line_on_faces(const geom::Vec3& p, const geom::Vec3& d, double search_mm,
                                                 std::span<const ModelFace> faces) const;
 
+  // The median signed distance from the plane through p with unit normal n of the k scan points
+  // (points in use) nearest p within radius_mm; NaN when there are none.
+  [[nodiscard]] double median_offset(const geom::Vec3& p, const geom::Vec3& n, std::size_t k, double radius_mm) const;
+
   [[nodiscard]] const geom::PointCloud& cloud() const;   // scan points (mesh vertices) as given, mm
   [[nodiscard]] std::size_t surfel_count() const;        // 0: the points are used as they are
   [[nodiscard]] double surfel_mm() const;                // the voxel edge in use (0: no surfels)
