@@ -218,6 +218,33 @@ TEST_F(Verify, AControlPointTheScannerCannotSeeIsMissedWithItsReason) {
   EXPECT_EQ(nlohmann::json::parse(r.body)["errors"][0]["pointer"], "/control_point_visibility/1");
 }
 
+// The shelf scanned 0.6 mm above its CAD place, the control points' thresholds wide open: the
+// pose holds to the three sound plates, and the shelf's face is named, 0.6 mm off (the scan
+// outside the CAD), with its threshold; the sound part has no such reason, and 0 turns it off.
+TEST_F(Verify, AFaceOffItsPlaceIsNamed) {
+  auto face_reasons = [](const nlohmann::json& out) {
+    nlohmann::json r = nlohmann::json::array();
+    for (const auto& reason : out["reasons"])
+      if (reason["kind"] == "face_offset") r.push_back(reason);
+    return r;
+  };
+  nlohmann::json body = request(plates(40.6), known_T());
+  body["initial_transform"] = geom::encode_transform(known_T());
+  body["thresholds"] = {{"local_rmse_mm", 5}, {"global_rmse_mm", 5}};
+  auto out = verify(body);
+  auto faces = face_reasons(out);
+  ASSERT_EQ(faces.size(), 1u) << out["reasons"];
+  EXPECT_EQ(out["verdict"], "flagged");
+  EXPECT_EQ(faces[0]["threshold"], "max_face_offset_mm");
+  EXPECT_EQ(faces[0]["limit"], 0.3);
+  EXPECT_NEAR(faces[0]["value"].get<double>(), 0.6, 0.05);
+  EXPECT_NE(faces[0]["message"].get<std::string>().find("inside the scan"), std::string::npos) << faces[0]["message"];
+
+  body["thresholds"]["max_face_offset_mm"] = 0;
+  EXPECT_TRUE(face_reasons(verify(body)).empty());
+  EXPECT_TRUE(face_reasons(verify(request(plates(), known_T()))).empty());
+}
+
 // uncertainty_mm is each measured point's 1σ across the seam from the scan's noise: small at
 // σ 0.02 mm, 2–6 × larger with 4 × the noise (2.4 and 3.6 here: the probe's cylinder and the
 // pose's share do not scale alike), and a reason (kind uncertain, naming its point

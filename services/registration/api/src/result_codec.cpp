@@ -36,6 +36,7 @@ const char* threshold_of(ReasonCode code) {
     case ReasonCode::local_rmse: return "local_rmse_mm";
     case ReasonCode::correction_cap: return "max_correction_mm";
     case ReasonCode::uncertain: return "max_uncertainty_mm";
+    case ReasonCode::face_offset: return "max_face_offset_mm";
     case ReasonCode::missed:
     case ReasonCode::no_control_points:
     case ReasonCode::not_registered:

@@ -16,7 +16,7 @@
 // The verdict's thresholds under their JSON names (ranges checked by the schema).
 namespace seampath::registration {
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(VerdictOptions, global_rmse_mm, local_rmse_mm, max_correction_mm,
-                                                max_uncertainty_mm)
+                                                max_uncertainty_mm, max_face_offset_mm)
 }  // namespace seampath::registration
 
 namespace seampath::registration_api {

@@ -49,6 +49,7 @@ tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::
     return tl::unexpected(Error{ErrorCode::invalid_options, "gate_mm", "gate_mm must be a positive number"});
   SurfaceResiduals r;
   r.distance_mm.assign(points.size(), std::numeric_limits<double>::quiet_NaN());
+  if (normals.size() == points.size()) r.offset_mm.assign(points.size(), std::numeric_limits<double>::quiet_NaN());
   // Queries in Morton order: neighbouring queries then walk the same k-d tree nodes and touch
   // the same local planes (a randomly ordered 500k-point sample against a 1M-point scan: 4.3 s
   // in input order). Results go back to the input order.
@@ -71,6 +72,7 @@ tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::
       const geom::Vec3 n_cad = check_normals ? geom::Vec3(T_scan_cad.linear() * normals[i]) : geom::Vec3::Zero();
       if (check_normals && n_cad.dot(m.normal) < min_cos * normals[i].norm()) continue;
       r.distance_mm[i] = m.distance_mm;
+      if (check_normals && n_cad.squaredNorm() > 0.25) r.offset_mm[i] = n_cad.normalized().dot(m.point - T_scan_cad * points[i]);
       // On a plain cloud the match is the foot on the nearest points' plane, whose normal comes
       // from the scan: where stripes lie far apart and a point's neighbours across are on
       // another face, that normal is a guess (40° off on stripes oblique to a seam), and a sample
@@ -82,7 +84,7 @@ tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::
       // and ignores the odd point of another face.)
       if (use_cad_normal && n_cad.squaredNorm() > 0.25 && n_cad.normalized().dot(m.normal) < kPlaneTrustCos) {
         const double off = scan.median_offset(T_scan_cad * points[i], n_cad.normalized(), kNearPoints, options.gate_mm);
-        if (std::isfinite(off)) r.distance_mm[i] = std::abs(off);
+        if (std::isfinite(off)) r.distance_mm[i] = std::abs(off), r.offset_mm[i] = off;
       }
     }
   });

@@ -19,6 +19,7 @@ const char* to_string(ReasonCode code) {
     case ReasonCode::not_registered: return "not_registered";
     case ReasonCode::unconstrained: return "unconstrained";
     case ReasonCode::uncertain: return "uncertain";
+    case ReasonCode::face_offset: return "face_offset";
   }
   return "unknown";
 }

@@ -2,17 +2,21 @@
 #include "seampath/registration/verify.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <algorithm>
 #include <limits>
 #include <optional>
 #include <string>
 
+#include "face_offsets.hpp"
 #include "model_faces.hpp"
 #include "point_uncertainty.hpp"
 
 namespace seampath::registration {
 namespace {
 constexpr double kAcrossShare = 0.5;  // of a weak direction's motion at a control point, across the seam
+constexpr std::size_t kMinFaceSamples = 100;  // a face with fewer matched samples is not judged
+constexpr double kAlongWeakCos = 0.5;        // a face whose normal is within 60° of a weak translation
 }  // namespace
 
 tl::expected<VerifyResult, Error> verify(const geom::PointCloud& cad_sample, const ScanSurface& scan,
@@ -86,6 +90,28 @@ tl::expected<VerifyResult, Error> verify(const geom::PointCloud& cad_sample, con
                                                       (options.icp.freeze_weak_directions
                                                            ? ": the part keeps its nominal placement there"
                                                            : "")});
+  }
+  if (registered && options.verdict.max_face_offset_mm > 0) {
+    const std::size_t min_samples = std::max<std::size_t>(kMinFaceSamples, out.residuals.used / 50);
+    for (const detail::FaceOffset& f : detail::face_offsets(cad_sample, out.residuals.offset_mm, min_samples)) {
+      if (!(std::abs(f.offset_mm) > options.verdict.max_face_offset_mm)) continue;
+      const geom::Vec3 n = out.icp.T_scan_cad.linear() * f.normal, c = out.icp.T_scan_cad * f.centre;
+      // A face that faces along a direction the scan does not fix (a block's end face, seen by a
+      // handful of the pose's pairs, along a seam) is off by where the pose rests along it: that
+      // says nothing of the part's shape.
+      if (std::any_of(out.icp.conditioning.weak.begin(), out.icp.conditioning.weak.end(),
+                      [&](const WeakDirection& w) { return w.translation && std::abs(w.axis.dot(n)) > kAlongWeakCos; }))
+        continue;
+      char buf[240];
+      std::snprintf(buf, sizeof buf,
+                    "the CAD's face with normal [%.3f, %.3f, %.3f] about [%.1f, %.1f, %.1f] (%zu samples) lies %.3f mm %s the "
+                    "scan, more than %.3f mm, where the pose fits the rest: the part is not the CAD's shape there",
+                    n.x(), n.y(), n.z(), c.x(), c.y(), c.z(), f.samples, std::abs(f.offset_mm),
+                    f.offset_mm > 0 ? "inside" : "outside", options.verdict.max_face_offset_mm);
+      out.verdict.reasons.push_back({ReasonCode::face_offset, std::nullopt, std::abs(f.offset_mm),
+                                     options.verdict.max_face_offset_mm, buf});
+      out.verdict.verdict = Verdict::flagged;
+    }
   }
   out.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -31,6 +31,9 @@ struct ResidualStats {
 
 struct SurfaceResiduals {
   std::vector<double> distance_mm;  // per sample point, in input order; NaN where excluded
+  // With normals: the scan's offset along the registered CAD normal (+: the scan lies outside
+  // the CAD surface), per point; NaN where excluded; empty without normals.
+  std::vector<double> offset_mm;
   std::size_t used = 0;
   std::size_t excluded = 0;
   double coverage = 0;  // used / points

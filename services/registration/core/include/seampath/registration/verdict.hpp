@@ -21,6 +21,10 @@ struct VerdictOptions {
   // view sweep's stripe scans the median error is 1.3 × this σ (docs/view-sweep.md), so 0.07 mm
   // keeps a proceeding weld within 0.2 mm.
   double max_uncertainty_mm = 0.07;
+  // A planar face of the CAD sample (at least 100 samples and 2 % of those matched) whose
+  // median offset from the scan exceeds this while the pose fits the rest is not where the CAD
+  // has it (a plate welded off its place); 0: no check.
+  double max_face_offset_mm = 0.3;
 };
 
 enum class Verdict { proceed, flagged };
@@ -33,6 +37,7 @@ enum class ReasonCode {
   not_registered,    // global RMSE not finite (registration found no overlap)
   unconstrained,     // the scan does not fix the pose in a direction that moves control points across the seam
   uncertain,         // the scan's noise leaves one control point's place uncertain beyond max_uncertainty_mm
+  face_offset,       // a face of the CAD lies off the scan by more than max_face_offset_mm
 };
 const char* to_string(Verdict verdict);
 const char* to_string(ReasonCode code);
