@@ -107,6 +107,9 @@ export function reasonLines(result) {
       missed: 'The scan does not show the seam there: re-scan from a better angle, or re-estimate visibility.',
       not_registered: 'The scan does not overlap the CAD: check the part placement and re-scan.',
       no_control_points: 'Click control points on the part.',
+      unconstrained: 'Nothing in the scan fixes the part in that direction: add a scan from another side.',
+      uncertain: 'The scan is too noisy there to place the weld: re-scan closer, with less ambient light or more exposure.',
+      face_offset: 'A plate of the part is not where the CAD has it: check the part against its drawing.',
     }[r.kind] ?? '';
     return `${what}${pts}. ${todo}`.replace(/\.\./g, '.');
   });

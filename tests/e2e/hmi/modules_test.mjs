@@ -54,6 +54,11 @@ test('says outcomes and failures in plain words with what to do', () => {
     { kind: 'local_rmse', control_points: [0, 2], message: 'local RMSE 0.9 mm exceeds 0.5 mm' }] });
   assert.match(lines[0], /\(control point 2\).*re-scan/);
   assert.match(lines[1], /control points 1, 3.*adjust the workpiece/);
+  const more = reasonLines({ reasons: [{ kind: 'uncertain', control_point: 0, message: 'control point 0: uncertain by 0.1 mm' },
+    { kind: 'face_offset', message: 'the face lies 0.9 mm off' }, { kind: 'unconstrained', control_point: 3, message: 'not fixed' }] });
+  assert.match(more[0], /\(control point 1\).*too noisy.*re-scan/);
+  assert.match(more[1], /0\.9 mm off\. A plate of the part is not where the CAD has it/);
+  assert.match(more[2], /\(control point 4\).*another side/);
   assert.match(plainMessage(401, null), /Sign in again/);
   assert.match(plainMessage(403, null), /operator token/);
   assert.match(plainMessage(422, { detail: 'bad', errors: [{ pointer: '/rays/0', message: 'no origin' }] }), /bad \(\/rays\/0: no origin\)/);
