@@ -273,6 +273,24 @@ Crossing cross(const Local& s, const Plane& pl, const Vec3& p, const Vec3& d, do
 
 }  // namespace
 
+std::optional<CornerPoint> corner_point(const Vec3& nA, double dA, const Vec3& nB, double dB, const Vec3& p,
+                                        const Vec3& d) {
+  const double nn = nA.dot(nB), det = 1 - nn * nn;
+  if (!(det > 1e-6)) return std::nullopt;
+  const Vec3 k = nA.cross(nB).normalized();
+  const Vec3 k0 = ((dA - nn * dB) * nA + (dB - nn * dA) * nB) / det;  // on both planes
+  const Vec3 w = p - k0;
+  const double dk = d.dot(k), e1 = d.dot(w), e2 = k.dot(w), den = 1 - dk * dk;
+  if (!(den > 1e-6)) return std::nullopt;
+  CornerPoint c;
+  c.t = (dk * e2 - e1) / den;
+  c.point = k0 + (e2 - dk * e1) / den * k;
+  c.lateral_mm = (c.point - (p + c.t * d)).norm();
+  // nA·e = δA, nB·e = δB with e ⟂ K.
+  c.gA = (nA - nn * nB) / det, c.gB = (nB - nn * nA) / det;
+  return c;
+}
+
 LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals, const Vec3& p, const Vec3& d,
                      double search_mm, double radius_mm, const LineProbeOptions& o) {
   LineProbe out;
@@ -348,24 +366,12 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
   Crossing c = ca.ok && cb.ok ? Crossing{true, concave ? std::min(ca.t, cb.t) : std::max(ca.t, cb.t)}
                               : (ca.ok ? ca : cb);
   // The corner line K = A ∩ B: its point nearest to the approach line.
-  const Vec3 k = A.normal.cross(B.normal).normalized();
-  const double dA = A.normal.dot(A.centre), dB = B.normal.dot(B.centre), nn = A.normal.dot(B.normal);
-  const double det = 1 - nn * nn;
-  const Vec3 k0 = ((dA - nn * dB) * A.normal + (dB - nn * dA) * B.normal) / det;  // on both planes
-  const Vec3 w = p - k0;
-  const double dk = d.dot(k), e1 = d.dot(w), e2 = k.dot(w), den = 1 - dk * dk;
-  if (den > 1e-6) {
-    const double t_line = (dk * e2 - e1) / den, t_seam = (e2 - dk * e1) / den;
-    const Vec3 on_seam = k0 + t_seam * k;
-    const double lateral = (on_seam - (p + t_line * d)).norm();
-    if (lateral <= o.seam_capture_mm && std::abs(t_line) <= search_mm) {
-      out.hit = true, out.seam = true, out.t = t_line, out.point = on_seam, out.lateral_mm = lateral;
-      out.normal = (A.normal + B.normal).normalized();
-      // Offsets δA, δB of the planes move the corner line by gA·δA + gB·δB (nA·e = δA, nB·e = δB, e ⟂ K).
-      const Vec3 gA = (A.normal - nn * B.normal) / det, gB = (B.normal - nn * A.normal) / det;
-      out.covariance = offset_variance(A, on_seam) * gA * gA.transpose() + offset_variance(B, on_seam) * gB * gB.transpose();
-      return out;
-    }
+  const auto corner = corner_point(A.normal, A.normal.dot(A.centre), B.normal, B.normal.dot(B.centre), p, d);
+  if (corner && corner->lateral_mm <= o.seam_capture_mm && std::abs(corner->t) <= search_mm) {
+    out.hit = true, out.seam = true, out.t = corner->t, out.point = corner->point, out.lateral_mm = corner->lateral_mm;
+    out.normal = (A.normal + B.normal).normalized();
+    out.covariance = corner->covariance(offset_variance(A, corner->point), offset_variance(B, corner->point));
+    return out;
   }
   if (!c.ok) {
     out.miss = "the approach line does not cross the scanned surface near its points";

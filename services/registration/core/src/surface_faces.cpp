@@ -97,27 +97,14 @@ LineHit ScanSurface::intersect_line_on_faces(const Vec3& p, const Vec3& d, doubl
     // Two faces: their corner line's point nearest to the line, where it passes near.
     if (faces.size() == 2 && fit[0].ok && fit[1].ok) {
       const Vec3 &nA = faces[0].normal, &nB = faces[1].normal;
-      const double nn = nA.dot(nB), det = 1 - nn * nn;
-      if (det > 1e-6) {
-        const double dA = faces[0].offset + fit[0].delta, dB = faces[1].offset + fit[1].delta;
-        const Vec3 k = nA.cross(nB).normalized();
-        const Vec3 k0 = ((dA - nn * dB) * nA + (dB - nn * dA) * nB) / det;
-        const Vec3 w = p - k0;
-        const double dk = d.dot(k), e1 = d.dot(w), e2 = k.dot(w), den = 1 - dk * dk;
-        if (den > 1e-6) {
-          const double t_line = (dk * e2 - e1) / den, t_seam = (e2 - dk * e1) / den;
-          const Vec3 on_seam = k0 + t_seam * k;
-          const double lateral = (on_seam - (p + t_line * d)).norm();
-          if (lateral <= kSeamCaptureMm && std::abs(t_line) <= search_mm) {
-            LineHit h;
-            h.hit = true, h.seam = true, h.t = t_line, h.point = on_seam, h.lateral_mm = lateral;
-            const Vec3 n = nA + nB;
-            h.normal = (n.dot(d) > 0 ? -n : n).normalized();
-            const Vec3 gA = (nA - nn * nB) / det, gB = (nB - nn * nA) / det;
-            h.covariance = fit[0].variance * gA * gA.transpose() + fit[1].variance * gB * gB.transpose();
-            return h;
-          }
-        }
+      const auto corner = cloud::corner_point(nA, faces[0].offset + fit[0].delta, nB, faces[1].offset + fit[1].delta, p, d);
+      if (corner && corner->lateral_mm <= kSeamCaptureMm && std::abs(corner->t) <= search_mm) {
+        LineHit h;
+        h.hit = true, h.seam = true, h.t = corner->t, h.point = corner->point, h.lateral_mm = corner->lateral_mm;
+        const Vec3 n = nA + nB;
+        h.normal = (n.dot(d) > 0 ? -n : n).normalized();
+        h.covariance = corner->covariance(fit[0].variance, fit[1].variance);
+        return h;
       }
     }
     // One of two faces found: a wider cylinder may reach the other's points.

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -52,6 +53,23 @@ struct LineProbe {
   int planes = 0;                   // planes fitted there
   std::string miss;                 // why nothing was found (empty on a hit)
 };
+
+// The corner line of two planes nA·x = dA and nB·x = dB (unit normals): its point nearest to the
+// line p + t·d (d unit), that point's foot t on the line, its distance from the line, and how it
+// moves with the planes' offsets δA, δB (by gA·δA + gB·δB, across the corner line). nullopt
+// where the planes are (nearly) parallel or the corner line runs along the line.
+struct CornerPoint {
+  geom::Vec3 point = geom::Vec3::Zero();
+  double t = 0;
+  double lateral_mm = 0;
+  geom::Vec3 gA = geom::Vec3::Zero(), gB = geom::Vec3::Zero();
+  // Of point, mm², for independent offsets of these variances.
+  [[nodiscard]] Eigen::Matrix3d covariance(double var_A, double var_B) const {
+    return var_A * gA * gA.transpose() + var_B * gB * gB.transpose();
+  }
+};
+std::optional<CornerPoint> corner_point(const geom::Vec3& nA, double dA, const geom::Vec3& nB, double dB,
+                                        const geom::Vec3& p, const geom::Vec3& d);
 
 // One probe on given points: those within radius of the line (|t| ≤ search_mm + radius) take
 // part, the rest are ignored. normals: one per point, or empty (then 3-point hypotheses).
