@@ -35,6 +35,19 @@ log_tail() {
   tail -n "$2" "$1" >&2
 }
 
+# require_tools TOOL...: fatal unless each is on PATH.
+require_tools() {
+  local tool
+  for tool in "$@"; do command -v "$tool" >/dev/null || fatal "$tool not found (deploy/install-deps.sh installs it)"; done
+}
+
+# workpiece_tool BUILD_DIR: the path of the built seampath-workpiece; fatal when it is missing.
+workpiece_tool() {
+  local workpiece="$1/tools/workpiece/seampath-workpiece"
+  [[ -x $workpiece ]] || fatal "missing $workpiece (build the default target first)"
+  echo "$workpiece"
+}
+
 # --- the services' environment ------------------------------------------------------------
 # unset_seampath_env: hermetic runs: no SEAMPATH_* setting of the caller (tokens, a directory,
 # ports) reaches the services.

@@ -39,9 +39,8 @@ cleanup() {
 trap_cleanup
 
 unset_seampath_env
-for tool in curl jq; do command -v $tool >/dev/null || fatal "$tool not found (deploy/install-deps.sh installs it)"; done
-workpiece="$build_dir/tools/workpiece/seampath-workpiece"
-[[ -x $workpiece ]] || fatal "missing $workpiece (build the default target first)"
+require_tools curl jq
+workpiece="$(workpiece_tool "$build_dir")"
 
 env_file="$("$launch" start --build-dir "$build_dir" --run-dir "$run_dir" --base-port 0 2>"$work/launch.err")" ||
   { cat "$work/launch.err" >&2; fatal "launch.sh start failed"; }

@@ -45,9 +45,8 @@ trap_cleanup
 
 # Hermetic: no SEAMPATH_* setting of the caller reaches the services.
 unset_seampath_env
-for tool in curl jq; do command -v $tool >/dev/null || fatal "$tool not found (deploy/install-deps.sh installs it)"; done
-workpiece="$build_dir/tools/workpiece/seampath-workpiece"
-[[ -x $workpiece ]] || fatal "missing $workpiece (build the default target first)"
+require_tools curl jq
+workpiece="$(workpiece_tool "$build_dir")"
 
 # Six attempts per step (7.75 s of backoff) leave the restart of test 4 time on a loaded machine;
 # launch.sh passes SEAMPATH_* settings through, and only the orchestrator knows this one.
