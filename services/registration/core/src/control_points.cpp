@@ -11,7 +11,7 @@ namespace seampath::registration {
 
 tl::expected<std::vector<TranslatedControlPoint>, Error> translate_control_points(
     std::span<const path::ControlPointFrames> points, const Eigen::Isometry3d& T, const ScanSurface& scan,
-    const ControlPointOptions& options, std::span<const std::vector<ModelFace>> faces) {
+    const ControlPointOptions& options, const FacesAt& faces_at) {
   if (auto ok = validate_rigid(T, "transform"); !ok) return tl::unexpected(ok.error());
   if (!(options.search_mm > 0) || !std::isfinite(options.search_mm))
     return tl::unexpected(Error{ErrorCode::invalid_options, "search_mm", "search_mm must be a positive number"});
@@ -31,8 +31,8 @@ tl::expected<std::vector<TranslatedControlPoint>, Error> translate_control_point
     t.u = (T.linear() * cp.u).normalized();
     t.orientation = geom::canonical_sign(Eigen::Quaterniond(T.linear() * cp.frame.rotation).normalized());
     LineHit hit = scan.intersect_line(t.registered, t.u, options.search_mm, options.probe);
-    if (!hit.hit && k < faces.size() && !faces[k].empty()) {
-      LineHit on_faces = scan.intersect_line_on_faces(t.registered, t.u, options.search_mm, faces[k]);
+    if (!hit.hit && faces_at) {
+      LineHit on_faces = scan.intersect_line_on_faces(t.registered, t.u, options.search_mm, faces_at(k));
       if (on_faces.hit) hit = std::move(on_faces), t.on_model_faces = true;
     }
     t.missed = !hit.hit;

@@ -72,18 +72,18 @@ tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::
       const geom::Vec3 n_cad = check_normals ? geom::Vec3(T_scan_cad.linear() * normals[i]) : geom::Vec3::Zero();
       if (check_normals && n_cad.dot(m.normal) < min_cos * normals[i].norm()) continue;
       r.distance_mm[i] = m.distance_mm;
-      if (check_normals && n_cad.squaredNorm() > 0.25) r.offset_mm[i] = n_cad.normalized().dot(m.point - T_scan_cad * points[i]);
+      if (!(n_cad.squaredNorm() > 0.25)) continue;
+      const geom::Vec3 n = n_cad.normalized(), p = T_scan_cad * points[i];
+      r.offset_mm[i] = n.dot(m.point - p);
       // On a plain cloud the match is the foot on the nearest points' plane, whose normal comes
       // from the scan: where stripes lie far apart and a point's neighbours across are on
       // another face, that normal is a guess (40° off on stripes oblique to a seam), and a sample
       // 5 mm beside the stripe then looks millimetres off. Where the two normals differ by more
-      // than 15°, the nearest scan points' distance from the CAD's own tangent plane
-      // there is what the scan says about the CAD (noisier than the plane, which averages its
-      // neighbours, so only there).
-      // (The median of the nearest few, not one point: a median of 8 averages much of the noise
-      // and ignores the odd point of another face.)
-      if (use_cad_normal && n_cad.squaredNorm() > 0.25 && n_cad.normalized().dot(m.normal) < kPlaneTrustCos) {
-        const double off = scan.median_offset(T_scan_cad * points[i], n_cad.normalized(), kNearPoints, options.gate_mm);
+      // than 15°, the median offset of the nearest few scan points from the CAD's own tangent
+      // plane is what the scan says about the CAD (noisier than the plane, which averages its
+      // neighbours, so only there; a median, which ignores the odd point of another face).
+      if (use_cad_normal && n.dot(m.normal) < kPlaneTrustCos) {
+        const double off = scan.median_offset(p, n, kNearPoints, options.gate_mm);
         if (std::isfinite(off)) r.distance_mm[i] = std::abs(off), r.offset_mm[i] = off;
       }
     }

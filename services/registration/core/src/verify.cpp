@@ -1,9 +1,9 @@
 // Steps 1–5 chained; each step's errors pass through unchanged.
 #include "seampath/registration/verify.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <algorithm>
 #include <limits>
 #include <optional>
 #include <string>
@@ -31,9 +31,10 @@ tl::expected<VerifyResult, Error> verify(const geom::PointCloud& cad_sample, con
   auto residuals = surface_residuals(cad_sample.points, out.icp.T_scan_cad, scan, {gate, options.icp.threads}, cad_sample.normals);
   if (!residuals) return tl::unexpected(residuals.error());
   out.residuals = std::move(*residuals);
-  std::vector<std::vector<ModelFace>> faces;
-  for (const auto& cp : control_points) faces.push_back(detail::model_faces_at(cp.weld, cad_sample, out.icp.T_scan_cad));
-  auto moved = translate_control_points(control_points, out.icp.T_scan_cad, scan, options.control_points, faces);
+  const FacesAt faces_at = [&](std::size_t k) {
+    return detail::model_faces_at(control_points[k].weld, cad_sample, out.icp.T_scan_cad);
+  };
+  auto moved = translate_control_points(control_points, out.icp.T_scan_cad, scan, options.control_points, faces_at);
   if (!moved) return tl::unexpected(moved.error());
   out.control_points = std::move(*moved);
   // A point the scanner could not see is missed whatever the scan has near its line: what lies

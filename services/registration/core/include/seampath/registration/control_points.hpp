@@ -4,6 +4,7 @@
 // distance), the approach and retreat points moved with it, the tool orientation rotated by T.
 // Control points are path::ControlPointFrames, as path::build_path produces them.
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -50,12 +51,12 @@ struct TranslatedControlPoint {
 
 // Errors: non_rigid_transform / non_finite (field "transform"), invalid_options (search ≤ 0),
 // non_finite or zero u (field "control_points[k]").
-// faces: per control point, the registered CAD's faces there (optional): where the scan's points
-// around a line fix no plane, the point is measured on those faces moved onto the scan
+// faces_at (optional): control point k's registered CAD faces, asked only where the scan's points
+// around its line fix no plane; the point is then measured on those faces moved onto the scan
 // (ScanSurface::intersect_line_on_faces) rather than missed.
+using FacesAt = std::function<std::vector<ModelFace>(std::size_t k)>;
 tl::expected<std::vector<TranslatedControlPoint>, Error> translate_control_points(
     std::span<const path::ControlPointFrames> points, const Eigen::Isometry3d& T_scan_cad,
-    const ScanSurface& scan, const ControlPointOptions& options = {},
-    std::span<const std::vector<ModelFace>> faces = {});
+    const ScanSurface& scan, const ControlPointOptions& options = {}, const FacesAt& faces_at = {});
 
 }  // namespace seampath::registration
