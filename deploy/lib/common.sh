@@ -64,6 +64,17 @@ load_env_file() {
   set +a
 }
 
+# start_services BUILD_DIR RUN_DIR ERR_FILE [ARGS...]: deploy/launch.sh start of the five
+# services on ephemeral loopback ports (ARGS passed on, e.g. --auth), its stderr in ERR_FILE and
+# shown only when it fails (fatal); the env file it wrote (env_file) exported.
+start_services() {
+  local build=$1 run=$2 err=$3
+  shift 3
+  env_file="$("$(dirname "${BASH_SOURCE[0]}")/../launch.sh" start --build-dir "$build" --run-dir "$run" --base-port 0 "$@" 2>"$err")" ||
+    { cat "$err" >&2; fatal "launch.sh start $* failed"; }
+  load_env_file "$env_file"
+}
+
 # url_key NAME: the variable holding a service's URL in that env file (cad → SEAMPATH_CAD_URL).
 url_key() { echo "SEAMPATH_$(echo "$1" | tr '[:lower:]' '[:upper:]')_URL"; }
 

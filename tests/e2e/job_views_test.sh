@@ -42,10 +42,8 @@ unset_seampath_env
 require_tools curl jq
 workpiece="$(workpiece_tool "$build_dir")"
 
-env_file="$("$launch" start --build-dir "$build_dir" --run-dir "$run_dir" --base-port 0 2>"$work/launch.err")" ||
-  { cat "$work/launch.err" >&2; fatal "launch.sh start failed"; }
+start_services "$build_dir" "$run_dir" "$work/launch.err"
 started=1
-load_env_file "$env_file"
 orch=$SEAMPATH_ORCHESTRATOR_URL
 auth=()  # open API
 

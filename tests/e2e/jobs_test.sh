@@ -51,10 +51,8 @@ workpiece="$(workpiece_tool "$build_dir")"
 # Six attempts per step (7.75 s of backoff) leave the restart of test 4 time on a loaded machine;
 # launch.sh passes SEAMPATH_* settings through, and only the orchestrator knows this one.
 export SEAMPATH_STEP_ATTEMPTS=6
-env_file="$("$launch" start --build-dir "$build_dir" --run-dir "$run_dir" --base-port 0 --auth 2>"$work/launch.err")" ||
-  { cat "$work/launch.err" >&2; fatal "launch.sh start --auth failed"; }
+start_services "$build_dir" "$run_dir" "$work/launch.err" --auth
 started=1
-load_env_file "$env_file"
 orch=$SEAMPATH_ORCHESTRATOR_URL
 auth=(-H "Authorization: Bearer $SEAMPATH_TOKEN")
 
