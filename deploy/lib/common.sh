@@ -71,7 +71,7 @@ start_services() {
   local build=$1 run=$2 err=$3
   shift 3
   env_file="$("$(dirname "${BASH_SOURCE[0]}")/../launch.sh" start --build-dir "$build" --run-dir "$run" --base-port 0 "$@" 2>"$err")" ||
-    { cat "$err" >&2; fatal "launch.sh start $* failed"; }
+    { cat "$err" >&2; fatal "launch.sh start${*:+ $*} failed"; }
   load_env_file "$env_file"
 }
 

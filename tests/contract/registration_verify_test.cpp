@@ -2,6 +2,7 @@
 // where T puts them, a shelf 1.5 mm off moves its control point 1.5 mm and flags the part naming
 // it, no overlap is a flagged result, and bad control points are problems that name them.
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <random>
 
@@ -243,6 +244,28 @@ TEST_F(Verify, AFaceOffItsPlaceIsNamed) {
   body["thresholds"]["max_face_offset_mm"] = 0;
   EXPECT_TRUE(face_reasons(verify(body)).empty());
   EXPECT_TRUE(face_reasons(verify(request(plates(), known_T()))).empty());
+}
+
+// Around the base's control point (60, 50, 0) the scan holds one stripe only (the line y = 50
+// within 25 mm of it): its points fix no plane of their own, so the point is measured on the
+// CAD's face there moved onto them (on_model_faces) and lands where T puts it, not missed.
+TEST_F(Verify, APointWhoseScanFixesNoPlaneIsMeasuredOnTheCadsFace) {
+  geom::PointCloud scan = sample(plates(), 1.5, 0.4), sparse;
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    const geom::Vec3& q = scan.points[i];
+    const bool near_point = q.z() < 1 && std::hypot(q.x() - 60, q.y() - 50) < 25;
+    if (near_point && std::abs(q.y() - 50) > 0.5) continue;
+    sparse.points.push_back(q), sparse.normals.push_back(scan.normals[i]);
+  }
+  nlohmann::json body = request(plates(), known_T());
+  body["scan"] = {{"cloud", store(cloud::encode_ply(geom::transformed(sparse, known_T())))}};
+  const auto out = verify(body);
+  const auto& cp = out["control_points"][0];
+  ASSERT_FALSE(cp["missed"].get<bool>()) << cp;
+  EXPECT_EQ(cp.value("on_model_faces", false), true) << cp;
+  EXPECT_LT(cp["deviation_mm"].get<double>(), 0.05);
+  expect_point(cp["translated"], known_T() * frames()[0].weld, 0.05);
+  EXPECT_FALSE(out["control_points"][1].contains("on_model_faces"));  // the shelf's scan fixes its plane
 }
 
 // uncertainty_mm is each measured point's 1σ across the seam from the scan's noise: small at
