@@ -464,8 +464,12 @@ LineProbe probe_line_growing(std::span<const Vec3> points, std::span<const Vec3>
       const LineProbe check = at_radius(wider);
       // Agreeing, a seam's point wins over a plane's crossing: the corner fixes the point across
       // the seam too, the plane only along the line (a narrow cylinder can hold one face alone).
-      if (check.hit && check.seam && !last.seam && (check.point - last.point).norm() <= kConfirmMm) return check;
-      if (!check.hit || (check.point - last.point).norm() <= kConfirmMm) return last;
+      const bool agree = check.hit && (check.point - last.point).norm() <= kConfirmMm;
+      if (agree && check.seam && !last.seam) return check;
+      // Agreeing and of one kind, the fit with the smaller error from the scan's noise: the wider
+      // cylinder holds more points of the same planes (a noisy scan's narrow fit is the noisier).
+      if (agree && check.seam == last.seam && check.covariance.trace() < last.covariance.trace()) return check;
+      if (!check.hit || agree) return last;
       return (check.point - p).norm() < (last.point - p).norm() ? check : last;
     }
     if (r >= o.max_radius_mm) break;

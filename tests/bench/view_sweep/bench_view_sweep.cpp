@@ -4,6 +4,7 @@
 // picks' targets really are, the verdict, and the time of the job's steps (pick … verify, the
 // decode included, the simulation not). Usage: bench_view_sweep [--quick]
 //   or bench_view_sweep --case JOINT BLOCK ELEVATION AZIMUTH STRIPE SIGMA DEG MM SEED [shift|tilt|online]
+//   (ELEVATION e/a/s+e/a/s… for several views)
 //   for one case with every control point's outcome (JOINT tee|lap|outside_corner|butt, BLOCK 0|1).
 #include <algorithm>
 #include <cmath>
@@ -57,6 +58,18 @@ int one_case(char** a, int n) {
     if (joint == workpiece::to_string(t)) c.joint.type = t;
   c.joint.locating_block = std::atoi(a[1]) != 0;
   c.views = {{std::atof(a[2]), std::atof(a[3]), std::atof(a[4])}};
+  // More views: ELEVATION as "e/a/s+e/a/s…" (AZIMUTH and STRIPE then ignored).
+  if (std::strchr(a[2], '/')) {
+    c.views.clear();
+    for (const char* s = a[2]; *s;) {
+      sweep::ScanView v;
+      if (std::sscanf(s, "%lf/%lf/%lf", &v.elevation_deg, &v.azimuth_deg, &v.stripe_deg) != 3) break;
+      c.views.push_back(v);
+      const char* plus = std::strchr(s, '+');
+      if (!plus) break;
+      s = plus + 1;
+    }
+  }
   c.noise_sigma = std::atof(a[5]), c.offset_deg = std::atof(a[6]), c.offset_mm = std::atof(a[7]);
   c.seed = std::strtoull(a[8], nullptr, 10);
   if (n > 9 && std::strcmp(a[9], "online") == 0) c.online = true;
@@ -67,8 +80,9 @@ int one_case(char** a, int n) {
               o.pose_error_mm, o.icp_iterations, o.icp_stop.c_str(), o.failure.c_str());
   std::printf("%s\n", o.residuals.c_str());
   for (std::size_t k = 0; k < o.points.size(); ++k)
-    std::printf("  cp %zu: %s across %.3f (1σ %.3f) along %+.3f %s\n", k, o.points[k].missed ? "missed" : "measured",
-                o.points[k].across_mm, o.points[k].uncertainty_mm, o.points[k].along_mm, o.points[k].reason.c_str());
+    std::printf("  cp %zu: %s across %.3f (1σ %.3f) along %+.3f %s %s\n", k, o.points[k].missed ? "missed" : "measured",
+                o.points[k].across_mm, o.points[k].uncertainty_mm, o.points[k].along_mm, o.points[k].how.c_str(),
+                o.points[k].reason.c_str());
   for (const auto& r : o.reasons) std::printf("  reason: %s\n", r.c_str());
   for (const auto& r : o.notes) std::printf("  note: %s\n", r.c_str());
   return 0;

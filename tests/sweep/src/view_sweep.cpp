@@ -253,6 +253,10 @@ CaseOutcome run_case(const SweepCase& sc) {
     const auto& cp = r.control_points[k];
     PointOutcome po;
     po.missed = cp.missed, po.reason = cp.miss_reason, po.uncertainty_mm = cp.uncertainty_mm;
+    char how[96];
+    std::snprintf(how, sizeof how, "%s offset %+.2f lateral %.2f normal %.0f° from u", cp.on_model_faces ? "model faces" : cp.on_seam ? "seam" : "plane",
+                  cp.offset_mm, cp.lateral_mm, std::acos(std::clamp(-cp.surface_normal.dot(cp.u), -1.0, 1.0)) * 180 / M_PI);
+    po.how = how;
     const Vec3 e = cp.translated - truth[k];
     po.along_mm = e.dot(seam), po.across_mm = (e - po.along_mm * seam).norm();
     out.points.push_back(po);

@@ -103,16 +103,18 @@ double tilted_normals_rmse(double tilt_deg) {
 }
 
 // A scan plane tilted 40° from the CAD's would put a sample 5 mm beside the stripe 3 mm off; the
-// nearest scan point's distance from the CAD's tangent plane says 0.02. Within 15° the plane is
-// trusted (it averages its points' noise): tilted 10°, a sample d mm beside its stripe is
-// d·sin 10° from it, and the RMS over the samples (d = 0.5 … 9.5) is that of those figures.
+// nearest scan points' distance from the CAD's tangent plane says 0.02. Within 15° the plane is
+// trusted (it averages its points' noise) near its points: tilted 10°, a sample d mm beside its
+// stripe is d·sin 10° from it where d ≤ 2 mm (0.5 and 1.5 here); farther beside (d = 2.5 … 9.5),
+// between stripes, a few degrees of tilt times d would count as the CAD's, and the nearest
+// points' own offset (0 here) is used. The RMS over the ten samples across is that of those.
 TEST(Residuals, ScanNormalsFarFromTheCadsDoNotMakeTheFitLookWorse) {
   EXPECT_LT(tilted_normals_rmse(40), 0.05);
   EXPECT_LT(tilted_normals_rmse(0), 0.05);
   double sum2 = 0;
   int n = 0;
-  for (double d = 0.5; d < 10; d += 1) sum2 += std::pow(d * std::sin(10 * M_PI / 180), 2), ++n;
-  EXPECT_NEAR(tilted_normals_rmse(10), std::sqrt(sum2 / n), 0.05);
+  for (double d = 0.5; d < 10; d += 1) sum2 += d <= 2 ? std::pow(d * std::sin(10 * M_PI / 180), 2) : 0, ++n;
+  EXPECT_NEAR(tilted_normals_rmse(10), std::sqrt(sum2 / n), 0.01);
 }
 
 }  // namespace

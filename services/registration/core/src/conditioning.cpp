@@ -21,6 +21,11 @@ namespace seampath::registration::detail {
 namespace {
 constexpr double kNoiseFloorMm = 0.02;  // exact synthetic data must not look infinitely precise
 constexpr double kMinSupport = 20;      // pairs a direction needs behind it to count as fixed
+// The pairs that agree in normal, at the pose found, would move it this far along a direction
+// (and 3 × its expected error): the pose has not settled there. The iterations count every pair
+// (see IcpOptions::max_normal_angle_deg), and pairs of a CAD face with the wrong scan surface can
+// hold the pose millimetres short along a direction that few right pairs fix (a block's face).
+constexpr double kUnsettledMm = 0.1;
 
 std::string vec_text(const geom::Vec3& v) {
   char buf[96];
@@ -67,6 +72,7 @@ Conditioning conditioning_of(const Correspondences& c, const WeakThresholds& wea
     out.expected_error_mm(k) = lambda > 0 ? out.noise_mm / std::sqrt(wsum * lambda) : std::numeric_limits<double>::infinity();
   }
   Eigen::Matrix<double, 6, 1> s1 = Eigen::Matrix<double, 6, 1>::Zero(), s2 = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();  // Σ w·J·r / Σw: the Gauss–Newton right-hand side
   for (std::size_t i = 0; i < c.p.size(); ++i) {
     if (!(c.w[i] > 0)) continue;
     const geom::Vec3& n = c.np[i].squaredNorm() > 0.25 ? c.np[i] : c.nq[i];
@@ -74,11 +80,18 @@ Conditioning conditioning_of(const Correspondences& c, const WeakThresholds& wea
     J << (c.p[i] - centre).cross(n) / L, n;
     const Eigen::Matrix<double, 6, 1> a2 = (out.eigenvectors.transpose() * J).array().square();
     s1 += c.w[i] * a2, s2 += c.w[i] * c.w[i] * a2.cwiseProduct(a2);
+    b += c.w[i] * n.dot(c.q[i] - c.p[i]) * J;
   }
-  for (int k = 0; k < 6; ++k) out.support(k) = s2(k) > 0 ? s1(k) * s1(k) / s2(k) : 0;
+  b /= wsum;
+  for (int k = 0; k < 6; ++k) {
+    out.support(k) = s2(k) > 0 ? s1(k) * s1(k) / s2(k) : 0;
+    const double lambda = out.eigenvalues(k);
+    out.unsettled_mm(k) = lambda > 0 ? std::abs(out.eigenvectors.col(k).dot(b)) / lambda : 0;
+  }
   for (int k = 0; k < 6; ++k) {
     const double ratio = top > 0 ? std::max(out.eigenvalues(k), 0.0) / top : 0;
-    if (ratio >= weak.ratio && out.expected_error_mm(k) <= weak.mm && out.support(k) >= kMinSupport) break;
+    const bool settled = !weak.settled || out.unsettled_mm(k) <= std::max(kUnsettledMm, 3 * out.expected_error_mm(k));
+    if (ratio >= weak.ratio && out.expected_error_mm(k) <= weak.mm && out.support(k) >= kMinSupport && settled) continue;
     const Eigen::Matrix<double, 6, 1> v = out.eigenvectors.col(k);
     WeakDirection w;
     w.translation = v.tail<3>().norm() >= v.head<3>().norm();
@@ -90,7 +103,11 @@ Conditioning conditioning_of(const Correspondences& c, const WeakThresholds& wea
     w.expected_error_deg = w.expected_error_mm / L * 180 / M_PI;
     w.support = out.support(k);
     char buf[128];
-    if (out.support(k) < kMinSupport)
+    w.unsettled_mm = out.unsettled_mm(k);
+    if (!settled && out.support(k) >= kMinSupport && out.expected_error_mm(k) <= weak.mm)
+      std::snprintf(buf, sizeof buf, " (the pairs that agree would move the pose %.2f mm along it: it has not settled)",
+                    out.unsettled_mm(k));
+    else if (out.support(k) < kMinSupport)
       std::snprintf(buf, sizeof buf, " (seen by about %.0f pair%s only)", out.support(k), out.support(k) < 1.5 ? "" : "s");
     else if (w.translation)
       std::snprintf(buf, sizeof buf, " (expected error %.3g mm from the scan's noise)", w.expected_error_mm);

@@ -8,6 +8,9 @@
 #include "seampath/registration/icp.hpp"
 
 namespace seampath::registration {
+namespace {
+constexpr double kPlaneAgreesMm = 0.3;  // a plane's crossing this near the CAD's corner on the scan is that corner's
+}  // namespace
 
 tl::expected<std::vector<TranslatedControlPoint>, Error> translate_control_points(
     std::span<const path::ControlPointFrames> points, const Eigen::Isometry3d& T, const ScanSurface& scan,
@@ -31,9 +34,18 @@ tl::expected<std::vector<TranslatedControlPoint>, Error> translate_control_point
     t.u = (T.linear() * cp.u).normalized();
     t.orientation = geom::canonical_sign(Eigen::Quaterniond(T.linear() * cp.frame.rotation).normalized());
     LineHit hit = scan.intersect_line(t.registered, t.u, options.search_mm, options.probe);
-    if (!hit.hit && faces_at) {
-      LineHit on_faces = scan.intersect_line_on_faces(t.registered, t.u, options.search_mm, faces_at(k));
-      if (on_faces.hit) hit = std::move(on_faces), t.on_model_faces = true;
+    // The scan's points fixed one plane at most, while the CAD has a corner (a seam of two faces)
+    // here: both faces moved onto their scan points fix the seam. Where the one plane's crossing
+    // lies farther than kPlaneAgreesMm from that seam, the plane is a neighbouring face's (a
+    // stripe on the web, crossed millimetres before the fillet) and the seam is taken; where
+    // they agree, the plane fitted to the scan itself.
+    if (faces_at && !(hit.hit && hit.seam)) {
+      const std::vector<ModelFace> faces = faces_at(k);
+      if (!hit.hit || faces.size() == 2) {
+        LineHit on_faces = scan.intersect_line_on_faces(t.registered, t.u, options.search_mm, faces);
+        const bool take = on_faces.hit && (!hit.hit || (on_faces.seam && (on_faces.point - hit.point).norm() > kPlaneAgreesMm));
+        if (take) hit = std::move(on_faces), t.on_model_faces = true;
+      }
     }
     t.missed = !hit.hit;
     t.miss_reason = hit.miss;

@@ -107,7 +107,9 @@ tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, 
     res.converged = false;
   } else {
     detail::robust_weights(c, options);
-    res.conditioning = detail::conditioning_of(c, detail::weak_thresholds(options));
+    detail::WeakThresholds weak = detail::weak_thresholds(options);
+    weak.settled = true;  // the pose found: where its agreeing pairs would still move it, it is not fixed
+    res.conditioning = detail::conditioning_of(c, weak);
   }
   res.stop_message = describe_stop(res, run.cycle, options);
   res.warnings = result_warnings(res, options);

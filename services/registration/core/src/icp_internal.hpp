@@ -53,6 +53,7 @@ std::optional<Eigen::Isometry3d> solve_step(const Correspondences& c, IcpMethod 
 struct WeakThresholds {
   double mm = 0.1;
   double ratio = 0;
+  bool settled = false;  // also weak: a direction the pairs would still move the pose along (final pass only)
 };
 inline WeakThresholds weak_thresholds(const IcpOptions& o) { return {o.weak_direction_mm, o.weak_direction_ratio}; }
 Conditioning conditioning_of(const Correspondences& c, const WeakThresholds& weak);

@@ -5,15 +5,49 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <optional>
 
 #include "icp_internal.hpp"
 #include "parallel.hpp"
+#include "surface_impl.hpp"
 #include "validation.hpp"
 
 namespace seampath::registration {
 namespace {
 constexpr double kPlaneTrustCos = 0.966;  // 15°: a scan plane tilted more from the CAD's is not its data
 constexpr std::size_t kNearPoints = 8;
+constexpr double kFarMm = 2;  // a sample this far sideways from its nearest scan point is between stripes
+constexpr double kOwnFaceCos = 0.866;  // 30°: a scan point on a CAD face of another orientation is not this face's
+
+// The registered CAD sample's own faces: which sample is nearest a scan point, so that a scan
+// point beside a face's edge, nearer the next face, does not count as the first face's data.
+class SampleIndex {
+ public:
+  SampleIndex(const SampleIndex&) = delete;
+  SampleIndex& operator=(const SampleIndex&) = delete;
+  SampleIndex(const std::vector<geom::Vec3>& points, const Eigen::Isometry3d& T)
+      : origin_(points.empty() ? geom::Vec3::Zero() : geom::Vec3(T * points.front())) {
+    pts_.reserve(points.size());
+    for (const auto& p : points) pts_.push_back((T * p - origin_).cast<float>());
+    adaptor_ = {pts_.data(), pts_.size()};  // the tree keeps a reference to it
+    tree_ = std::make_unique<detail::KdTree>(3, adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    tree_->buildIndex();
+  }
+  [[nodiscard]] std::size_t nearest(const geom::Vec3& q) const {
+    const Eigen::Vector3f f = (q - origin_).cast<float>();
+    std::size_t index = 0;
+    float d2 = 0;
+    tree_->knnSearch(f.data(), 1, &index, &d2);
+    return index;
+  }
+
+ private:
+  geom::Vec3 origin_;
+  std::vector<Eigen::Vector3f> pts_;
+  detail::PointsAdaptor adaptor_;
+  std::unique_ptr<detail::KdTree> tree_;
+};
 }  // namespace
 
 ResidualStats residual_stats(const std::vector<double>& distances_mm) {
@@ -59,6 +93,8 @@ tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::
   // surfaces of their own, matched exactly).
   const bool use_cad_normal = check_normals && !scan.has_mesh() && scan.surfel_count() == 0;
   const double min_cos = std::cos(options.max_normal_angle_deg * M_PI / 180);
+  std::optional<SampleIndex> samples;
+  if (use_cad_normal) samples.emplace(points, T_scan_cad);
   // Each query is hinted with the last match's nearest scan point (ScanSurface::closest): in
   // Morton order that is usually a neighbour's, so most queries skip the k-d tree.
   detail::parallel_chunks(points.size(), options.threads, [&](unsigned, std::size_t b, std::size_t e) {
@@ -81,10 +117,21 @@ tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::
       // 5 mm beside the stripe then looks millimetres off. Where the two normals differ by more
       // than 15°, the median offset of the nearest few scan points from the CAD's own tangent
       // plane is what the scan says about the CAD (noisier than the plane, which averages its
-      // neighbours, so only there; a median, which ignores the odd point of another face).
-      if (use_cad_normal && n.dot(m.normal) < kPlaneTrustCos) {
-        const double off = scan.median_offset(p, n, kNearPoints, options.gate_mm);
+      // neighbours, so only there; a median, which ignores the odd point of another face). The
+      // same between stripes, where the sample lies millimetres beside its nearest points and a
+      // plane's tilt error of a few degrees, times that distance, would count as the CAD's.
+      const auto far_beside = [&] {
+        const geom::Vec3 r = scan.cloud().points[m.nearest] - p;
+        return (r - r.dot(n) * n).squaredNorm() > kFarMm * kFarMm;
+      };
+      if (use_cad_normal && (n.dot(m.normal) < kPlaneTrustCos || far_beside())) {
+        const auto on_this_face = [&](const geom::Vec3& q) {
+          const std::size_t j = samples->nearest(q);
+          return (T_scan_cad.linear() * normals[j]).dot(n) >= kOwnFaceCos * normals[j].norm();
+        };
+        const double off = scan.median_offset(p, n, kNearPoints, options.gate_mm, on_this_face);
         if (std::isfinite(off)) r.distance_mm[i] = std::abs(off), r.offset_mm[i] = off;
+        else r.distance_mm[i] = r.offset_mm[i] = std::numeric_limits<double>::quiet_NaN();  // no scan of this face here
       }
     }
   });

@@ -131,17 +131,22 @@ LineHit ScanSurface::intersect_line_on_faces(const Vec3& p, const Vec3& d, doubl
   return miss;
 }
 
-double ScanSurface::median_offset(const Vec3& p, const Vec3& n, std::size_t k, double radius_mm) const {
+double ScanSurface::median_offset(const Vec3& p, const Vec3& n, std::size_t k, double radius_mm,
+                                  const std::function<bool(const Vec3&)>& keep) const {
   const Impl& s = *impl_;
   constexpr std::size_t kMaxK = Impl::kMaxK;
   std::size_t idx[kMaxK];
   double d2[kMaxK];
   const std::size_t found = s.knn_within(p, std::min(k, kMaxK), radius_mm, idx, d2);
-  if (found == 0) return std::numeric_limits<double>::quiet_NaN();
   double e[kMaxK];
-  for (std::size_t j = 0; j < found; ++j) e[j] = n.dot(s.cloud.points[idx[j]] - p);
-  std::nth_element(e, e + found / 2, e + found);
-  return e[found / 2];
+  std::size_t kept = 0;
+  for (std::size_t j = 0; j < found; ++j) {
+    const Vec3& q = s.cloud.points[idx[j]];
+    if (!keep || keep(q)) e[kept++] = n.dot(q - p);
+  }
+  if (kept == 0) return std::numeric_limits<double>::quiet_NaN();
+  std::nth_element(e, e + kept / 2, e + kept);
+  return e[kept / 2];
 }
 
 }  // namespace seampath::registration

@@ -39,6 +39,7 @@ struct PointOutcome {
   double across_mm = 0;        // distance across the seam from the true target
   double along_mm = 0;         // signed, along the seam
   double uncertainty_mm = 0;   // the method's own 1σ across the seam (verify)
+  std::string how;             // how it was measured: seam / plane / model faces, offset and lateral (diagnostics)
 };
 
 struct CaseOutcome {

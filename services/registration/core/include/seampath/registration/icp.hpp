@@ -87,6 +87,7 @@ struct WeakDirection {
   double expected_error_mm = 0;   // σ/√(Σw·λ): what the scan's noise leaves along it
   double expected_error_deg = 0;  // the same for a rotation, in degrees
   double support = 0;        // the effective number of pairs that say anything along it
+  double unsettled_mm = 0;   // how far the pairs at the final pose would move it along it (one Gauss–Newton step)
   int index = 0;             // its column in Conditioning::eigenvectors
   std::string description;   // "translation along [1.000, 0.000, 0.000] (expected error 3.2 mm …)"
 };
@@ -104,6 +105,11 @@ struct Conditioning {
   // with a = J·v: a direction only a handful of pairs see is not fixed, whatever σ/√(Σw·λ) says
   // (one pair on a plate's end face, itself a few mm off, "fixed" a slide along a seam).
   Eigen::Matrix<double, 6, 1> support = Eigen::Matrix<double, 6, 1>::Zero();
+  // Per eigenvector, |v·b| / λ: how far one Gauss–Newton step on the final pass's pairs (those
+  // whose normals agree) would move the pose along it, mm (a rotation: at length_scale_mm). A
+  // direction those pairs would move by more than 0.1 mm and 3 × its expected error has not
+  // settled: weak, whatever its information (pairs of the wrong surfaces held it short).
+  Eigen::Matrix<double, 6, 1> unsettled_mm = Eigen::Matrix<double, 6, 1>::Zero();
   geom::Vec3 centre = geom::Vec3::Zero();
   std::vector<WeakDirection> weak;  // the weak ones (IcpOptions::weak_direction_mm), weakest first
 };
