@@ -467,8 +467,21 @@ LineProbe probe_line_growing(std::span<const Vec3> points, std::span<const Vec3>
       const bool agree = check.hit && (check.point - last.point).norm() <= kConfirmMm;
       if (agree && check.seam && !last.seam) return check;
       // Agreeing and of one kind, the fit with the smaller error from the scan's noise: the wider
-      // cylinder holds more points of the same planes (a noisy scan's narrow fit is the noisier).
-      if (agree && check.seam == last.seam && check.covariance.trace() < last.covariance.trace()) return check;
+      // cylinder holds more points of the same planes (a noisy scan's narrow fit is the noisier),
+      // and wider still while it agrees with the first hit and keeps getting less noisy.
+      if (agree && check.seam == last.seam && check.covariance.trace() < last.covariance.trace()) {
+        LineProbe best = check;
+        for (double w = 2 * wider; wider < o.max_radius_mm; w *= 2) {
+          w = std::min(w, o.max_radius_mm);
+          LineProbe next = at_radius(w);
+          if (!next.hit || next.seam != best.seam || (next.point - last.point).norm() > kConfirmMm ||
+              !(next.covariance.trace() < best.covariance.trace()))
+            break;
+          best = std::move(next);
+          if (w >= o.max_radius_mm) break;
+        }
+        return best;
+      }
       if (!check.hit || agree) return last;
       return (check.point - p).norm() < (last.point - p).norm() ? check : last;
     }

@@ -76,7 +76,7 @@ TEST(ViewSweep, NoisyImagesProceedOnlyWhereTheyMeetTheCriteria) {
       const sweep::CaseOutcome o = sweep::run_case(c);
       print(c, o);
       SCOPED_TRACE(label(c));
-      for (const auto& r : o.reasons) uncertain += r.find("the scan's noise leaves") != std::string::npos;
+      for (const auto& r : o.reasons) uncertain += r.find("leaves its place uncertain") != std::string::npos;
       if (o.verdict != "proceed") continue;
       EXPECT_EQ(o.coverage(), 1.0);
       EXPECT_LE(o.max_across_mm(), 0.2);

@@ -34,17 +34,29 @@ tl::expected<std::vector<TranslatedControlPoint>, Error> translate_control_point
     t.u = (T.linear() * cp.u).normalized();
     t.orientation = geom::canonical_sign(Eigen::Quaterniond(T.linear() * cp.frame.rotation).normalized());
     LineHit hit = scan.intersect_line(t.registered, t.u, options.search_mm, options.probe);
-    // The scan's points fixed one plane at most, while the CAD has a corner (a seam of two faces)
-    // here: both faces moved onto their scan points fix the seam. Where the one plane's crossing
-    // lies farther than kPlaneAgreesMm from that seam, the plane is a neighbouring face's (a
-    // stripe on the web, crossed millimetres before the fillet) and the seam is taken; where
-    // they agree, the plane fitted to the scan itself.
-    if (faces_at && !(hit.hit && hit.seam)) {
+    // Where the CAD has a corner here (a seam of two faces), both faces moved onto their scan
+    // points fix the seam with their orientation known (the registered CAD's): one offset a face
+    // to fit from the points, not a plane's three. Taken where the scan's points fixed no plane;
+    // where they fixed one plane whose crossing lies farther than kPlaneAgreesMm from that seam
+    // (the plane is a neighbouring face's: a stripe on the web, crossed millimetres before the
+    // fillet); and where the scan's own plane or seam agrees with it within kPlaneAgreesMm and
+    // is the noisier (sparse noisy stripes: a few points fit a plane's tilt poorly). Where the
+    // two disagree and the scan's own fit is kept, their distance is part of its uncertainty.
+    if (faces_at) {
       const std::vector<ModelFace> faces = faces_at(k);
       if (!hit.hit || faces.size() == 2) {
         LineHit on_faces = scan.intersect_line_on_faces(t.registered, t.u, options.search_mm, faces);
-        const bool take = on_faces.hit && (!hit.hit || (on_faces.seam && (on_faces.point - hit.point).norm() > kPlaneAgreesMm));
-        if (take) hit = std::move(on_faces), t.on_model_faces = true;
+        const bool agree = hit.hit && on_faces.hit && (on_faces.point - hit.point).norm() <= kPlaneAgreesMm;
+        const bool take = on_faces.hit && (!hit.hit || (on_faces.seam && !hit.seam && !agree) ||
+                                           (on_faces.seam && agree && on_faces.covariance.trace() < hit.covariance.trace()));
+        if (take) {
+          hit = std::move(on_faces), t.on_model_faces = true;
+        } else if (hit.hit && on_faces.hit && !agree) {
+          // Two fits of the same points, millimetres apart: the scan does not say where the
+          // point is within that (a stripe dipping into a butt joint's gap tilted the plane).
+          const geom::Vec3 apart = on_faces.point - hit.point;
+          hit.covariance += apart * apart.transpose();
+        }
       }
     }
     t.missed = !hit.hit;

@@ -70,7 +70,7 @@ VerdictResult decide(double global_rmse_mm, std::span<const TranslatedControlPoi
     }
     if (o.max_uncertainty_mm > 0 && p.uncertainty_mm > o.max_uncertainty_mm) {
       std::snprintf(buf, sizeof buf,
-                    "control point %zu: the scan's noise leaves its place uncertain by %.3f mm across the seam (1σ), "
+                    "control point %zu: the scan leaves its place uncertain by %.3f mm across the seam (1σ, from its noise and from fits of its points that disagree), "
                     "more than %.3f mm", k, p.uncertainty_mm, o.max_uncertainty_mm);
       add(ReasonCode::uncertain, k, p.uncertainty_mm, o.max_uncertainty_mm);
     }

@@ -18,9 +18,11 @@ struct VerdictOptions {
   double max_correction_mm = 5;  // a control point moved further is not trusted
   // A measured control point whose place the scan's noise leaves more uncertain than this across
   // the seam (1σ, TranslatedControlPoint::uncertainty_mm) is not trusted; 0: no check. On the
-  // view sweep's stripe scans the median error is 1.3 × this σ (docs/view-sweep.md), so 0.07 mm
-  // keeps a proceeding weld within 0.2 mm.
-  double max_uncertainty_mm = 0.07;
+  // view sweep's stripe scans the error across the seam over this σ is distributed as a 2-D
+  // Gaussian's (Rayleigh: 13 % beyond 2σ, 1 % beyond 3σ, docs/view-sweep.md), so 0.06 mm puts
+  // the 0.2 mm at 3.3σ: 0.4 % of the points at the limit beyond it (0.07 left 1.7 %,
+  // and one point of the sweep's tests 0.27 mm off at a claimed 0.068).
+  double max_uncertainty_mm = 0.06;
   // A planar face of the CAD sample (at least 100 samples and 2 % of those matched) whose
   // median offset from the scan exceeds this while the pose fits the rest is not where the CAD
   // has it (a plate welded off its place); 0: no check.
