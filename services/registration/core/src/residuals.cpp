@@ -3,10 +3,11 @@
 #include "seampath/registration/residuals.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <optional>
 
 #include "icp_internal.hpp"
 #include "parallel.hpp"
@@ -93,8 +94,7 @@ tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::
   // surfaces of their own, matched exactly).
   const bool use_cad_normal = check_normals && !scan.has_mesh() && scan.surfel_count() == 0;
   const double min_cos = std::cos(options.max_normal_angle_deg * M_PI / 180);
-  std::optional<SampleIndex> samples;
-  if (use_cad_normal) samples.emplace(points, T_scan_cad);
+  std::vector<std::uint8_t> between(use_cad_normal ? points.size() : 0);  // judged from the nearest points (below)
   // Each query is hinted with the last match's nearest scan point (ScanSurface::closest): in
   // Morton order that is usually a neighbour's, so most queries skip the k-d tree.
   detail::parallel_chunks(points.size(), options.threads, [&](unsigned, std::size_t b, std::size_t e) {
@@ -120,21 +120,37 @@ tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::
       // neighbours, so only there; a median, which ignores the odd point of another face). The
       // same between stripes, where the sample lies millimetres beside its nearest points and a
       // plane's tilt error of a few degrees, times that distance, would count as the CAD's.
-      const auto far_beside = [&] {
-        const geom::Vec3 r = scan.cloud().points[m.nearest] - p;
-        return (r - r.dot(n) * n).squaredNorm() > kFarMm * kFarMm;
-      };
-      if (use_cad_normal && (n.dot(m.normal) < kPlaneTrustCos || far_beside())) {
-        const auto on_this_face = [&](const geom::Vec3& q) {
-          const std::size_t j = samples->nearest(q);
-          return (T_scan_cad.linear() * normals[j]).dot(n) >= kOwnFaceCos * normals[j].norm();
-        };
-        const double off = scan.median_offset(p, n, kNearPoints, options.gate_mm, on_this_face);
-        if (std::isfinite(off)) r.distance_mm[i] = std::abs(off), r.offset_mm[i] = off;
-        else r.distance_mm[i] = r.offset_mm[i] = std::numeric_limits<double>::quiet_NaN();  // no scan of this face here
-      }
+      if (!use_cad_normal) continue;
+      const geom::Vec3 beside = scan.cloud().points[m.nearest] - p;
+      if (n.dot(m.normal) < kPlaneTrustCos || (beside - beside.dot(n) * n).squaredNorm() > kFarMm * kFarMm) between[i] = 1;
     }
   });
+  std::vector<std::size_t> judged;
+  for (std::size_t k = 0; k < between.size(); ++k)
+    if (between[order[k]]) judged.push_back(order[k]);
+  if (!judged.empty()) {
+    // Only the scan points on the sample's own face count (not the next face's, beside an edge):
+    // each scan point's face is that of its nearest CAD sample, found once per scan point.
+    const SampleIndex samples(points, T_scan_cad);
+    std::vector<std::atomic<std::int32_t>> owner(scan.cloud().points.size());
+    for (auto& o : owner) o.store(-1, std::memory_order_relaxed);
+    detail::parallel_chunks(judged.size(), options.threads, [&](unsigned, std::size_t b, std::size_t e) {
+      for (std::size_t k = b; k < e; ++k) {
+        const std::size_t i = judged[k];
+        const geom::Vec3 n = (T_scan_cad.linear() * normals[i]).normalized(), p = T_scan_cad * points[i];
+        const auto on_this_face = [&](std::size_t q) {
+          std::int32_t j = owner[q].load(std::memory_order_relaxed);
+          if (j < 0) owner[q].store(j = static_cast<std::int32_t>(samples.nearest(scan.cloud().points[q])), std::memory_order_relaxed);
+          const auto ju = static_cast<std::size_t>(j);
+          return (T_scan_cad.linear() * normals[ju]).dot(n) >= kOwnFaceCos * normals[ju].norm();
+        };
+        const double off = scan.median_offset(p, n, kNearPoints, options.gate_mm, on_this_face);
+        // NaN: no scan of this face here.
+        r.distance_mm[i] = std::isfinite(off) ? std::abs(off) : std::numeric_limits<double>::quiet_NaN();
+        r.offset_mm[i] = off;
+      }
+    });
+  }
   for (const double x : r.distance_mm) (std::isnan(x) ? r.excluded : r.used)++;
   r.coverage = static_cast<double>(r.used) / static_cast<double>(points.size());
   r.stats = residual_stats(r.distance_mm);

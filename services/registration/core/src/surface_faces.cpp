@@ -132,7 +132,7 @@ LineHit ScanSurface::intersect_line_on_faces(const Vec3& p, const Vec3& d, doubl
 }
 
 double ScanSurface::median_offset(const Vec3& p, const Vec3& n, std::size_t k, double radius_mm,
-                                  const std::function<bool(const Vec3&)>& keep) const {
+                                  const std::function<bool(std::size_t)>& keep) const {
   const Impl& s = *impl_;
   constexpr std::size_t kMaxK = Impl::kMaxK;
   std::size_t idx[kMaxK];
@@ -141,8 +141,7 @@ double ScanSurface::median_offset(const Vec3& p, const Vec3& n, std::size_t k, d
   double e[kMaxK];
   std::size_t kept = 0;
   for (std::size_t j = 0; j < found; ++j) {
-    const Vec3& q = s.cloud.points[idx[j]];
-    if (!keep || keep(q)) e[kept++] = n.dot(q - p);
+    if (!keep || keep(idx[j])) e[kept++] = n.dot(s.cloud.points[idx[j]] - p);
   }
   if (kept == 0) return std::numeric_limits<double>::quiet_NaN();
   std::nth_element(e, e + kept / 2, e + kept);

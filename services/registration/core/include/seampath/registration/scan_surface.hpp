@@ -108,10 +108,10 @@ class ScanSurface {
                                                 std::span<const ModelFace> faces) const;
 
   // The median signed distance from the plane through p with unit normal n of the k scan points
-  // (points in use) nearest p within radius_mm, of those `keep` accepts (all when it is empty);
-  // NaN when there are none.
+  // (points in use) nearest p within radius_mm, of those `keep` accepts (given the point's index
+  // in cloud(); all when it is empty); NaN when there are none.
   [[nodiscard]] double median_offset(const geom::Vec3& p, const geom::Vec3& n, std::size_t k, double radius_mm,
-                                     const std::function<bool(const geom::Vec3&)>& keep = {}) const;
+                                     const std::function<bool(std::size_t)>& keep = {}) const;
 
   [[nodiscard]] const geom::PointCloud& cloud() const;   // scan points (mesh vertices) as given, mm
   [[nodiscard]] std::size_t surfel_count() const;        // 0: the points are used as they are
