@@ -65,6 +65,44 @@ TEST(ModelFaces, OneStripeAcrossACornerMeasuresTheSeam) {
   EXPECT_FALSE(s->intersect_line_on_faces(q, Vec3::UnitX(), 20, elsewhere).hit);
 }
 
+// The same corner with the floor's stripe alone (the wall holds no scan point near the line):
+// the seam is the floor moved onto its stripe (z = 0.4) meeting the wall where the registered
+// CAD has it (y = 0), not the line's crossing with the floor, which would sit 0.4 mm off the
+// wall. Its noise is the floor's alone, across z; the wall's share is the pose's, named for the
+// caller by the wall's normal and the point's gain along it (1 across y for a square corner).
+TEST(ModelFaces, OneFaceScannedMeetsTheOtherWhereTheCadHasIt) {
+  geom::PointCloud floor_only = one_stripe(0.4, -0.3);
+  geom::PointCloud c;
+  for (std::size_t i = 0; i < floor_only.points.size(); i += 2)
+    c.points.push_back(floor_only.points[i]), c.normals.push_back(floor_only.normals[i]);
+  auto s = ScanSurface::from_cloud(std::move(c));
+  ASSERT_TRUE(s);
+  const Vec3 d = Vec3(0, -1, -1).normalized();
+  const Vec3 p = Vec3(0, 0, 0) - 5 * d;
+  const ModelFace faces[] = {{Vec3::UnitZ(), 0}, {Vec3::UnitY(), 0}};
+  const LineHit h = s->intersect_line_on_faces(p, d, 20, faces);
+  ASSERT_TRUE(h.hit) << h.miss;
+  EXPECT_TRUE(h.seam);
+  EXPECT_NEAR(h.point.z(), 0.4, 0.02);   // σ 0.02 mm over a dozen points
+  EXPECT_NEAR(h.point.y(), 0.0, 1e-9);   // the registered wall
+  EXPECT_NEAR(h.point.x(), 0.0, 1e-9);
+  EXPECT_NEAR(h.lateral_mm, 0.4 * std::sqrt(0.5), 0.02);  // the line passes 0.28 mm from that corner
+  EXPECT_NEAR(h.covariance(1, 1), 0, 1e-12);  // nothing of the floor's noise across the wall
+  EXPECT_GT(h.covariance(2, 2), 0);
+  EXPECT_LT(std::sqrt(h.covariance(2, 2)), 0.02);
+  EXPECT_NEAR(h.registered_normal.y(), 1, 1e-9);
+  EXPECT_NEAR(std::abs(h.registered_gain.y()), 1, 1e-9);
+  EXPECT_NEAR(h.registered_gain.z(), 0, 1e-9);
+  // A line aimed 0.25 mm beside the CAD's corner (a butt joint's pick beside a plate's edge) is
+  // not aimed at it: the line's crossing with the floor, not a snap to the edge.
+  const Vec3 beside = p + Vec3(0, 0.25, 0);
+  const LineHit b = s->intersect_line_on_faces(beside, d, 20, faces);
+  ASSERT_TRUE(b.hit) << b.miss;
+  EXPECT_FALSE(b.seam);
+  EXPECT_NEAR(b.point.z(), 0.4, 0.02);
+  EXPECT_NEAR(b.registered_normal.norm(), 0, 1e-12);
+}
+
 // A plate's top face (it fixes z and the tilts) plus its end face x = 50: seen whole, the end
 // face fixes the slide along x; with only 3 of its points scanned and sampled, σ/√(Σw·λ) would
 // still call x fixed (exact data), but 3 pairs are no evidence: x is weak, with its support.

@@ -68,6 +68,7 @@ tl::expected<std::vector<TranslatedControlPoint>, Error> translate_control_point
     t.deviation_mm = (t.translated - t.registered).norm();
     t.surface_normal = hit.normal;
     t.covariance = hit.covariance;
+    t.registered_normal = hit.registered_normal, t.registered_gain = hit.registered_gain;
     const geom::Vec3 shift = t.translated - t.registered;
     t.approach = T * cp.approach + shift;
     t.retreat = T * cp.retreat + shift;

@@ -30,6 +30,11 @@ Eigen::Matrix3d point_covariance(const TranslatedControlPoint& cp, const Conditi
   const Eigen::Matrix3d line = J * pose * J.transpose();  // of the registered point, hence of its line
   // What of the line's motion reaches the measured point. A seam's point: none across the seam
   // (the corner line is measured; the line only slides the point along it, along the seam).
+  // A seam on one face where the registered CAD has it: that face moves with the pose.
+  if (cp.on_seam && cp.registered_normal.squaredNorm() > 0.25) {
+    const double var = cp.registered_normal.dot(line * cp.registered_normal);
+    return cp.covariance + var * cp.registered_gain * cp.registered_gain.transpose();
+  }
   if (cp.on_seam) return cp.covariance;
   Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
   if (cp.surface_normal.squaredNorm() > 0.25) {

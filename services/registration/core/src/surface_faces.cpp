@@ -20,6 +20,7 @@ constexpr std::size_t kMinPoints = 6;
 constexpr double kMaxRadiusMm = 24;
 constexpr double kSeamCaptureMm = 2.5;
 constexpr double kMinCosine = 0.2;
+constexpr double kOnCornerMm = 0.1;  // a line this near the CAD's corner line is aimed at that corner
 
 struct Offset {
   bool ok = false;
@@ -109,6 +110,28 @@ LineHit ScanSurface::intersect_line_on_faces(const Vec3& p, const Vec3& d, doubl
     }
     // One of two faces found: a wider cylinder may reach the other's points.
     if (faces.size() == 2 && fit[0].ok != fit[1].ok && r < kMaxRadiusMm) continue;
+    // Still one, where the point is the CAD's corner of the two (a fillet's, not a butt joint's
+    // pick beside a plate's edge): the seam of the measured face and the other where the
+    // registered CAD has it. Across the seam that moves the point by the measured offset, where
+    // the line's crossing with the one face moves it by offset / cos (and off the other face).
+    const auto on_corner = [&] {
+      const auto c = cloud::corner_point(faces[0].normal, faces[0].offset, faces[1].normal, faces[1].offset, p, d);
+      return c && c->lateral_mm <= kOnCornerMm;
+    };
+    if (faces.size() == 2 && fit[0].ok != fit[1].ok && on_corner()) {
+      const int m = fit[0].ok ? 0 : 1, o = 1 - m;
+      const ModelFace &fm = faces[static_cast<std::size_t>(m)], &fo = faces[static_cast<std::size_t>(o)];
+      const auto corner = cloud::corner_point(fm.normal, fm.offset + fit[m].delta, fo.normal, fo.offset, p, d);
+      if (corner && corner->lateral_mm <= kSeamCaptureMm && std::abs(corner->t) <= search_mm) {
+        LineHit h;
+        h.hit = true, h.seam = true, h.t = corner->t, h.point = corner->point, h.lateral_mm = corner->lateral_mm;
+        const Vec3 n = fm.normal + fo.normal;
+        h.normal = (n.dot(d) > 0 ? -n : n).normalized();
+        h.covariance = fit[m].variance * corner->gA * corner->gA.transpose();
+        h.registered_normal = fo.normal, h.registered_gain = corner->gB;
+        return h;
+      }
+    }
     // Otherwise the face the line meets most squarely among those found.
     int best = -1;
     for (std::size_t k = 0; k < faces.size(); ++k)

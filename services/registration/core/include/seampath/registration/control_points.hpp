@@ -46,6 +46,10 @@ struct TranslatedControlPoint {
   // Of translated, mm², from the scan's noise in the local fit (LineHit::covariance); verify adds
   // the registration's share and reports uncertainty_mm, its 1σ across the seam.
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  // On a seam with one face where the registered CAD has it (LineHit::registered_normal/gain):
+  // verify adds that face's share of the pose's covariance.
+  geom::Vec3 registered_normal = geom::Vec3::Zero();
+  geom::Vec3 registered_gain = geom::Vec3::Zero();
   double uncertainty_mm = 0;
 };
 

@@ -62,6 +62,11 @@ struct LineHit {
   std::string miss;         // why there is no hit
   // Of point, mm², from the scan's noise (cloud::LineProbe::covariance); zero from a mesh's triangle.
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  // A seam of one measured face and one where the registered CAD has it (intersect_line_on_faces):
+  // the point moves by registered_gain · δ when that face moves by δ along registered_normal
+  // (the pose's share, which the caller knows); zero otherwise.
+  geom::Vec3 registered_normal = geom::Vec3::Zero();
+  geom::Vec3 registered_gain = geom::Vec3::Zero();
 };
 
 // A face of the registered CAD at a control point: the plane normal·x = offset (normal unit).
