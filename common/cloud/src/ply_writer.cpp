@@ -51,14 +51,23 @@ std::string encode_ply(const geom::PointCloud& cloud, std::span<const PlyScalarC
   return out;
 }
 
-std::string encode_ply(const geom::TriangleMesh& mesh) {
+std::string encode_ply(const geom::TriangleMesh& mesh) { return encode_ply(mesh, {}); }
+
+std::string encode_ply(const geom::TriangleMesh& mesh, std::span<const geom::Vec3> vertex_normals) {
+  if (!vertex_normals.empty() && vertex_normals.size() != mesh.vertices.size())
+    throw std::invalid_argument("encode_ply: one normal per vertex, or none");
+  const bool normals = !vertex_normals.empty();
   std::string out = "ply\nformat binary_little_endian 1.0\ncomment seampath, units mm\nelement vertex ";
   out += std::to_string(mesh.vertices.size());
-  out += "\nproperty float x\nproperty float y\nproperty float z\nelement face ";
+  out += "\nproperty float x\nproperty float y\nproperty float z\n";
+  if (normals) out += "property float nx\nproperty float ny\nproperty float nz\n";
+  out += "element face ";
   out += std::to_string(mesh.triangles.size());
   out += "\nproperty list uchar int vertex_indices\nend_header\n";
-  for (const geom::Vec3& v : mesh.vertices) {
-    for (int k = 0; k < 3; ++k) put_float(out, v[k]);
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    for (int k = 0; k < 3; ++k) put_float(out, mesh.vertices[i][k]);
+    if (normals)
+      for (int k = 0; k < 3; ++k) put_float(out, vertex_normals[i][k]);
   }
   for (const auto& t : mesh.triangles) {
     out.push_back(static_cast<char>(3));

@@ -167,8 +167,9 @@ CaseOutcome run_case(const SweepCase& sc) {
     // on the surface its points give (the cad path step with surface "points").
     if (first_mesh.vertices.empty()) return finish("the scan has no points");
     const geom::Aabb box = first_mesh.bbox();
-    const raycast::RayScene scan_scene(first_mesh);
-    const cloud::PointProbe probe = cad::scan_probe(scan_scene, first_mesh, first_mesh.vertices);
+    // The scan step's mesh carries its points' grid normals, and cad's picking on points takes
+    // those (mesh_cache.cpp); the triangles' normals only where a file has none.
+    const cloud::PointProbe probe(first_mesh.vertices, clouds[0].normals);
     const std::vector<cad::Pick> picks = cad::pick_on_points(probe, box, rays);
     for (std::size_t k = 0; k < picks.size(); ++k) {
       PointOutcome po;

@@ -2,6 +2,8 @@
 // order after the coordinates and normals, and each vertex record carries their bytes.
 #include "seampath/cloud/ply_writer.hpp"
 
+#include "seampath/cloud/cloud_io.hpp"
+
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -63,6 +65,28 @@ TEST(PlyColumns, AColumnOfTheWrongLengthIsRefused) {
   const std::vector<std::int32_t> one = {1};
   const std::vector<PlyScalarColumn> columns = {{"stripe", std::span<const std::int32_t>(one)}};
   EXPECT_THROW((void)encode_ply(c, columns), std::invalid_argument);
+}
+
+// A mesh with a normal per vertex (a stripe scan's grid normals): nx ny nz follow x y z in each
+// vertex record, the faces after; the cloud reader gives the points and normals back.
+TEST(PlyMesh, VertexNormalsFollowTheCoordinatesAndReadBack) {
+  geom::TriangleMesh m;
+  m.vertices = {{0, 0, 0}, {10, 0, 0}, {0, 10, 5}};
+  m.triangles = {{0, 1, 2}};
+  const std::vector<geom::Vec3> n = {{0, 0, 1}, {0, 0.6, 0.8}, {1, 0, 0}};
+  const std::string bytes = encode_ply(m, n);
+  const std::size_t body = bytes.find("end_header\n") + 11;
+  ASSERT_NE(bytes.find("property float nx\nproperty float ny\nproperty float nz\nelement face 1"), std::string::npos);
+  EXPECT_EQ(bytes.size(), body + 3 * 6 * 4 + 1 + 3 * 4);  // three 6-float vertices, one face
+  EXPECT_FLOAT_EQ(read_at<float>(bytes, body + 1 * 24 + 20), 0.8f);  // vertex 1's nz
+  EXPECT_FLOAT_EQ(read_at<float>(bytes, body + 2 * 24 + 8), 5.0f);   // vertex 2's z
+  const auto read = read_cloud(bytes, CloudFormat::ply, 1.0);
+  ASSERT_TRUE(read);
+  ASSERT_EQ(read->cloud.normals.size(), 3u);
+  EXPECT_NEAR(read->cloud.normals[1].y(), 0.6, 1e-6);
+  EXPECT_NEAR(read->cloud.points[2].z(), 5.0, 1e-6);
+  EXPECT_EQ(encode_ply(m), encode_ply(m, {}));  // none: x y z only, as before
+  EXPECT_THROW(encode_ply(m, std::vector<geom::Vec3>(2)), std::invalid_argument);
 }
 
 }  // namespace

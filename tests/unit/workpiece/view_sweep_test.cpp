@@ -183,18 +183,21 @@ TEST(ViewSweep, MoreViewsAreAtLeastAsAccurate) {
   }
 }
 
-// Online mode (no CAD): rays aimed at the true seam pick on the scan's own points (from views
-// facing the seam; steeper and turned views fail today, docs/view-sweep.md).
+// Online mode (no CAD): rays aimed at the true seam pick on the scan's own points, with the
+// points' grid normals (the scan step's mesh carries them), from views facing the seam and from
+// a view turned 30° with stripes at 45°. Where a pick is made it is on the seam; from the turned
+// view a pick whose ray meets only one face near the seam may be refused (coverage < 1), never
+// placed off it.
 TEST(ViewSweep, OnlinePicksLandOnTheSeam) {
   std::uint64_t seed = 200;
   for (JointType t : {JointType::tee, JointType::lap, JointType::outside_corner}) {
-    for (const sweep::ScanView v : {sweep::ScanView{45, 0, 90}}) {
+    for (const sweep::ScanView v : {sweep::ScanView{45, 0, 90}, sweep::ScanView{65, 30, 45}}) {
       sweep::SweepCase c = make(t, false, v, 2, seed++);
       c.online = true;
       const auto o = sweep::run_case(c);
       print(c, o);
       SCOPED_TRACE(label(c));
-      EXPECT_EQ(o.coverage(), 1.0);
+      EXPECT_GE(o.coverage(), v.stripe_deg == 90 ? 1.0 : 0.7);
       EXPECT_LE(o.max_across_mm(), 0.2);
       EXPECT_LE(o.max_along_mm(), 0.5);
     }

@@ -93,17 +93,20 @@ tl::expected<std::shared_ptr<const PointSurface>, http::Response> MeshCache::poi
     std::lock_guard lock(mesh->points_mutex);  // one build per entry; other meshes are not held up
     if (mesh->points) return mesh->points;
     std::vector<geom::Vec3> points = mesh->loaded.mesh.vertices;
+    std::vector<geom::Vec3> normals;  // the file's own per-point normals, when it has them
     auto blob = artifacts_.get(mesh->key.artifact);
     if (!blob) return tl::make_unexpected(artifacts::problem_for(blob.error()));
     if (cloud::detect_format(blob->bytes) == cloud::CloudFormat::ply) {
       // assimp keeps only the vertices its faces use: read the vertex element itself.
       auto read = cloud::read_cloud(blob->bytes, cloud::CloudFormat::ply, geom::mm_per_unit(mesh->key.units));
       if (read && read->cloud.points.size() >= points.size()) {
+        if (read->cloud.has_normals()) normals = std::move(read->cloud.normals);
         points = std::move(read->cloud.points);
         if (mesh->key.placement) {
           auto pose = placement_of(*mesh->key.placement);
           if (!pose) return tl::make_unexpected(pose.error());
           for (auto& p : points) p = *pose * p;
+          for (auto& n : normals) n = pose->linear() * n;
         }
       }
     }
@@ -115,8 +118,13 @@ tl::expected<std::shared_ptr<const PointSurface>, http::Response> MeshCache::poi
     geom::Aabb bounds;
     for (const auto& p : points) bounds.extend(p);
     const std::size_t n = points.size();
+    // A stripe scan's mesh carries its points' grid normals: those, not its triangles' (a
+    // triangle between two stripes can span two faces).
+    const bool own_normals = normals.size() == n;
     built = std::make_shared<const PointSurface>(
-        PointSurface{cad::scan_probe(*mesh->scene, mesh->loaded.mesh, std::move(points)), bounds, n});
+        PointSurface{own_normals ? cloud::PointProbe(std::move(points), std::move(normals))
+                                 : cad::scan_probe(*mesh->scene, mesh->loaded.mesh, std::move(points)),
+                     bounds, n});
     mesh->points = built;
   }
   // The same entry again, now with the points in its cost (evicting others if need be).

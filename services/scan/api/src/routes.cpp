@@ -100,7 +100,9 @@ class ScanRoutes {
 
     auto cloud_ref = artifacts_.put(encode_decoded_ply(cloud, *decoded), "application/x-ply");
     if (!cloud_ref) return artifacts::problem_for(cloud_ref.error());
-    auto mesh_ref = artifacts_.put(cloud::encode_ply(mesh), "application/x-ply");
+    // The mesh carries its vertices' grid normals (the cloud's, same points in the same order):
+    // online picking on the scan's points fits planes from them (cad's scan_probe).
+    auto mesh_ref = artifacts_.put(cloud::encode_ply(mesh, cloud.normals), "application/x-ply");
     if (!mesh_ref) return artifacts::problem_for(mesh_ref.error());
     nlohmann::json report = {{"stripes_found", decoded->stripes_found},
                              {"segments_rejected", decoded->segments_rejected},

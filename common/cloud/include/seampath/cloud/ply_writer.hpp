@@ -23,5 +23,9 @@ struct PlyScalarColumn {
 std::string encode_ply(const geom::PointCloud& cloud, std::span<const PlyScalarColumn> columns);
 // Vertices (float32 x y z) and triangles (uchar count, int32 indices).
 std::string encode_ply(const geom::TriangleMesh& mesh);
+// The same with a normal per vertex (float32 nx ny nz after x y z), or none when empty: a
+// stripe scan's mesh carries its points' grid normals, which picking on its points needs (its
+// triangles' normals span faces across a kink). Throws std::invalid_argument on a count mismatch.
+std::string encode_ply(const geom::TriangleMesh& mesh, std::span<const geom::Vec3> vertex_normals);
 
 }  // namespace seampath::cloud

@@ -51,7 +51,9 @@ std::vector<Pick> pick(const raycast::RayScene& scene, const geom::TriangleMesh&
 // planes from (point, normal) hypotheses, which are surface normals; from three points it may
 // fit one stripe's light plane instead (its points are coplanar and span an area): on the sample
 // cell's scan that put the middle seam pick 7.3 mm before the corner. Without a triangle within
-// reach of some point: no normals at all (three-point hypotheses).
+// reach of some point: no normals at all (three-point hypotheses). Where the file gives each
+// point its own normal (a stripe scan's grid normals, scan's decode), the probe takes those
+// instead (cloud::PointProbe(points, normals)): a triangle of a stripe mesh can span two faces.
 cloud::PointProbe scan_probe(const raycast::RayScene& scene, const geom::TriangleMesh& mesh,
                              std::vector<geom::Vec3> points);
 
