@@ -115,6 +115,7 @@ TEST(PointUncertainty, VerdictFlagsAnUncertainPointAndNamesIt) {
     EXPECT_DOUBLE_EQ(r.value, 0.09);
     EXPECT_DOUBLE_EQ(r.limit, 0.07);
     EXPECT_NE(r.message.find("uncertain by 0.090 mm"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("more than 0.070 mm"), std::string::npos) << r.message;  // whole, limit included
   }
   EXPECT_EQ(uncertain, 1);
   o.max_uncertainty_mm = 0;

@@ -36,7 +36,7 @@ VerdictResult decide(double global_rmse_mm, std::span<const TranslatedControlPoi
                      const VerdictOptions& o) {
   VerdictResult v;
   v.global_rmse_mm = global_rmse_mm;
-  char buf[160];
+  char buf[256];  // the longest reason (uncertain) is ~190 characters
   auto add = [&](ReasonCode code, std::optional<std::size_t> k, double value, double limit) {
     v.reasons.push_back(VerdictReason{code, k, value, limit, buf});
   };
