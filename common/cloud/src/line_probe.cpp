@@ -88,6 +88,22 @@ double offset_variance(const Plane& pl, const Vec3& x) {
 }
 
 
+// The mean of the points idx and the eigen-decomposition of their covariance (ascending: the
+// first eigenvector is the plane's normal).
+struct Pca {
+  Vec3 mean = Vec3::Zero();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+};
+Pca pca_of(const Local& s, const std::vector<std::uint32_t>& idx) {
+  Pca out;
+  for (const std::uint32_t i : idx) out.mean += s.q[i];
+  out.mean /= static_cast<double>(idx.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const std::uint32_t i : idx) cov += (s.q[i] - out.mean) * (s.q[i] - out.mean).transpose();
+  out.eig.compute(cov / static_cast<double>(idx.size()));
+  return out;
+}
+
 std::size_t count_inliers(const Local& s, const std::vector<std::uint32_t>& pool, const Vec3& c, const Vec3& n,
                           double tol) {
   std::size_t k = 0;
@@ -108,13 +124,9 @@ bool refine(const Local& s, const std::vector<std::uint32_t>& pool, double tol, 
     for (const std::uint32_t i : pool)
       if (std::abs(pl.normal.dot(s.q[i] - pl.centre)) <= band) pl.inliers.push_back(i);
     if (pl.inliers.size() < 3) return false;
-    Vec3 mean = Vec3::Zero();
-    for (const std::uint32_t i : pl.inliers) mean += s.q[i];
-    mean /= static_cast<double>(pl.inliers.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (const std::uint32_t i : pl.inliers) cov += (s.q[i] - mean) * (s.q[i] - mean).transpose();
-    cov /= static_cast<double>(pl.inliers.size());
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    const Pca fit = pca_of(s, pl.inliers);
+    const Vec3& mean = fit.mean;
+    const auto& eig = fit.eig;
     if (!(eig.eigenvalues()(1) >= min_spread * min_spread)) return false;
     const double sigma = untruncated_sigma(median_distance(s, pl.inliers, mean, eig.eigenvectors().col(0)), band);
     if (round < kRefinements) band = std::clamp(3 * sigma, kMinToleranceMm, std::max(tol, max_band));
@@ -152,13 +164,9 @@ void refit_apart(const Local& s, Plane& pl, const Plane& other) {
     if (std::abs(pl.normal.dot(s.q[i] - pl.centre)) <= pl.band && std::abs(other.normal.dot(s.q[i] - other.centre)) > other.band)
       own.push_back(i);
   if (own.size() < 6) return;
-  Vec3 mean = Vec3::Zero();
-  for (const std::uint32_t i : own) mean += s.q[i];
-  mean /= static_cast<double>(own.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const std::uint32_t i : own) cov += (s.q[i] - mean) * (s.q[i] - mean).transpose();
-  cov /= static_cast<double>(own.size());
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  const Pca fit = pca_of(s, own);
+  const Vec3& mean = fit.mean;
+  const auto& eig = fit.eig;
   if (!(eig.eigenvalues()(1) > 0)) return;
   const Vec3 n = eig.eigenvectors().col(0).normalized();
   pl.normal = n.dot(pl.normal) < 0 ? Vec3(-n) : n;
@@ -471,14 +479,13 @@ LineProbe probe_line_growing(std::span<const Vec3> points, std::span<const Vec3>
       // and wider still while it agrees with the first hit and keeps getting less noisy.
       if (agree && check.seam == last.seam && check.covariance.trace() < last.covariance.trace()) {
         LineProbe best = check;
-        for (double w = 2 * wider; wider < o.max_radius_mm; w *= 2) {
-          w = std::min(w, o.max_radius_mm);
+        for (double w = wider; w < o.max_radius_mm;) {
+          w = std::min(2 * w, o.max_radius_mm);
           LineProbe next = at_radius(w);
           if (!next.hit || next.seam != best.seam || (next.point - last.point).norm() > kConfirmMm ||
               !(next.covariance.trace() < best.covariance.trace()))
             break;
           best = std::move(next);
-          if (w >= o.max_radius_mm) break;
         }
         return best;
       }

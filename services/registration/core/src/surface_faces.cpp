@@ -48,6 +48,15 @@ Offset robust_offset(std::vector<double>& e) {
   return {true, sum / static_cast<double>(n), var / static_cast<double>(n)};
 }
 
+// The seam's point of faces with normals nA, nB at their corner c, facing against d.
+LineHit seam_hit(const cloud::CornerPoint& c, const Vec3& nA, const Vec3& nB, const Vec3& d) {
+  LineHit h;
+  h.hit = true, h.seam = true, h.t = c.t, h.point = c.point, h.lateral_mm = c.lateral_mm;
+  const Vec3 n = nA + nB;
+  h.normal = (n.dot(d) > 0 ? -n : n).normalized();
+  return h;
+}
+
 }  // namespace
 
 LineHit ScanSurface::intersect_line_on_faces(const Vec3& p, const Vec3& d, double search_mm,
@@ -100,10 +109,7 @@ LineHit ScanSurface::intersect_line_on_faces(const Vec3& p, const Vec3& d, doubl
       const Vec3 &nA = faces[0].normal, &nB = faces[1].normal;
       const auto corner = cloud::corner_point(nA, faces[0].offset + fit[0].delta, nB, faces[1].offset + fit[1].delta, p, d);
       if (corner && corner->lateral_mm <= kSeamCaptureMm && std::abs(corner->t) <= search_mm) {
-        LineHit h;
-        h.hit = true, h.seam = true, h.t = corner->t, h.point = corner->point, h.lateral_mm = corner->lateral_mm;
-        const Vec3 n = nA + nB;
-        h.normal = (n.dot(d) > 0 ? -n : n).normalized();
+        LineHit h = seam_hit(*corner, nA, nB, d);
         h.covariance = corner->covariance(fit[0].variance, fit[1].variance);
         return h;
       }
@@ -123,10 +129,7 @@ LineHit ScanSurface::intersect_line_on_faces(const Vec3& p, const Vec3& d, doubl
       const ModelFace &fm = faces[static_cast<std::size_t>(m)], &fo = faces[static_cast<std::size_t>(o)];
       const auto corner = cloud::corner_point(fm.normal, fm.offset + fit[m].delta, fo.normal, fo.offset, p, d);
       if (corner && corner->lateral_mm <= kSeamCaptureMm && std::abs(corner->t) <= search_mm) {
-        LineHit h;
-        h.hit = true, h.seam = true, h.t = corner->t, h.point = corner->point, h.lateral_mm = corner->lateral_mm;
-        const Vec3 n = fm.normal + fo.normal;
-        h.normal = (n.dot(d) > 0 ? -n : n).normalized();
+        LineHit h = seam_hit(*corner, fm.normal, fo.normal, d);
         h.covariance = fit[m].variance * corner->gA * corner->gA.transpose();
         h.registered_normal = fo.normal, h.registered_gain = corner->gB;
         return h;

@@ -55,9 +55,10 @@ struct TranslatedControlPoint {
 
 // Errors: non_rigid_transform / non_finite (field "transform"), invalid_options (search ≤ 0),
 // non_finite or zero u (field "control_points[k]").
-// faces_at (optional): control point k's registered CAD faces, asked only where the scan's points
-// around its line fix no plane; the point is then measured on those faces moved onto the scan
-// (ScanSurface::intersect_line_on_faces) rather than missed.
+// faces_at (optional): control point k's registered CAD faces, asked once a point; the point is
+// measured on those faces moved onto the scan (ScanSurface::intersect_line_on_faces) where the
+// scan's points around its line fix no plane, where their one plane lies off the faces' seam,
+// or where the faces' seam agrees with the scan's own fit and is the less noisy.
 using FacesAt = std::function<std::vector<ModelFace>(std::size_t k)>;
 tl::expected<std::vector<TranslatedControlPoint>, Error> translate_control_points(
     std::span<const path::ControlPointFrames> points, const Eigen::Isometry3d& T_scan_cad,
