@@ -176,6 +176,21 @@ TEST_F(ScanContract, SimulatedPlaneDecodesToThatPlaneInTheBaseFrame) {
   EXPECT_LT(worst_eq7, 1e-3);  // float32 storage of row and coordinates
   EXPECT_LT(sum_abs_x / n, 0.05);  // mean error < 0.05 mm (issue 4)
   EXPECT_GT(sum_normal_x / n, 0.999);
+  // The scanned mesh carries each point's grid normal after its coordinates (online picking on
+  // the points fits planes from them): the cloud's points and normals, vertex for vertex.
+  const std::string mesh = read_back(out["mesh"]);
+  ASSERT_NE(mesh.find("property float z\nproperty float nx\nproperty float ny\nproperty float nz\nelement face"),
+            std::string::npos) << mesh.substr(0, 300);
+  ASSERT_EQ(std::stoul(mesh.substr(mesh.find("element vertex ") + 15)), n);
+  std::size_t at = mesh.find("end_header\n") + 11;
+  for (std::size_t i = 0; i < n; ++i, at += 24) {
+    float v[6];
+    std::memcpy(v, mesh.data() + at, sizeof v);
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_EQ(v[k], vertices[i].p[k]) << i;
+      ASSERT_EQ(v[3 + k], vertices[i].n[k]) << i;
+    }
+  }
 }
 
 TEST_F(ScanContract, SimulateThenDecodeRecoversThePlane) {
