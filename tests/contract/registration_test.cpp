@@ -42,6 +42,9 @@ TEST_F(Register, EveryMethodRecoversTheKnownTransformFromACloud) {
     body["options"] = {{"max_iterations", 200}};  // point-to-point converges slowly on flat plates
     expect_recovers_known_T(register_scan(body));
   }
+  nlohmann::json body = request("cloud", scan_);  // point-to-plane on the scan's own normals
+  body["options"] = {{"plane", "scan"}};
+  expect_recovers_known_T(register_scan(body));
 }
 
 TEST_F(Register, RecoversTheKnownTransformFromAScannedMeshAndCachesTheSurface) {
@@ -182,6 +185,10 @@ TEST_F(Register, BadMembersAre422sNamingTheMember) {
   body = request("cloud", scan_);
   body["options"] = {{"max_correspondence_mm", 0}};
   EXPECT_TRUE(points_at(register_scan(body), 422, "/options/max_correspondence_mm"));
+
+  body = request("cloud", scan_);
+  body["options"] = {{"plane", "model"}};
+  EXPECT_TRUE(points_at(register_scan(body), 422, "/options/plane"));
 
   body = request("cloud", scan_);
   body["options"] = {{"sample_points", -1}};

@@ -125,8 +125,10 @@ TEST(PointUncertainty, VerdictFlagsAnUncertainPointAndNamesIt) {
 // A plate's top face scanned, its side faces not. The CAD sample has both: a side face's samples
 // find the top face's points beside the edge within the gate. Counted as pairs of the final
 // pass, they would claim to fix the plate's sideways place, which nothing in the scan does; with
-// compatible normals only, both sideways translations are reported weak; so is the height, which
-// the side faces' pairs pulled off during the iterations (the top face's pairs would move it back).
+// compatible normals only, both sideways translations are reported weak. On the CAD's tangent
+// planes (the default) the side faces' pairs measure sideways, where the two sides cancel, and
+// the height stays exact; on the scan's planes their feet lift the plate during the iterations
+// (the top face's pairs would move it back), and the height is reported as not settled.
 TEST(IcpNormals, UnseenSideFacesDoNotFixThePose) {
   std::mt19937_64 rng(3);
   geom::PointCloud cad;
@@ -149,6 +151,11 @@ TEST(IcpNormals, UnseenSideFacesDoNotFixThePose) {
   };
   IcpOptions o;
   o.sample_points = 0;
+  auto on_cad = register_icp(cad, *s, Eigen::Isometry3d::Identity(), o);
+  ASSERT_TRUE(on_cad);
+  EXPECT_NEAR(on_cad->T_scan_cad.translation().z(), 0, 0.01);
+  EXPECT_EQ(weak_axes(*on_cad), (std::array<int, 3>{1, 1, 0}));
+  o.plane = PairPlane::scan;
   auto r = register_icp(cad, *s, Eigen::Isometry3d::Identity(), o);
   ASSERT_TRUE(r);
   // The iterations count the side faces' pairs, whose feet on the top face's tangent plane lift

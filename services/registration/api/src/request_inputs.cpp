@@ -13,7 +13,8 @@ NLOHMANN_JSON_SERIALIZE_ENUM(IcpMethod, {{IcpMethod::point_to_plane, "point_to_p
                                          {IcpMethod::symmetric, "symmetric"}})
 NLOHMANN_JSON_SERIALIZE_ENUM(RobustKernel,
                              {{RobustKernel::huber, "huber"}, {RobustKernel::none, "none"}, {RobustKernel::tukey, "tukey"}})
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(IcpOptions, max_iterations, max_correspondence_mm, kernel,
+NLOHMANN_JSON_SERIALIZE_ENUM(PairPlane, {{PairPlane::cad, "cad"}, {PairPlane::scan, "scan"}})
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(IcpOptions, max_iterations, max_correspondence_mm, kernel, plane,
                                                 kernel_scale_mm, rotation_epsilon_deg, translation_epsilon_mm,
                                                 relative_rmse_epsilon, freeze_weak_directions, sample_points, threads)
 }  // namespace seampath::registration

@@ -96,8 +96,8 @@ tl::expected<IcpResult, Error> register_icp(const geom::PointCloud& cad_sample, 
 
   const auto tc = Clock::now();
   detail::find_correspondences(sample.points, sample.normals, T, scan, options.max_correspondence_mm,
-                                std::cos(options.max_normal_angle_deg * M_PI / 180), options.threads,
-                               c);
+                               std::cos(options.max_normal_angle_deg * M_PI / 180), detail::pairs_on_cad_plane(options),
+                               options.threads, c);
   res.timing.correspondences_ms += ms_since(tc);
   res.correspondences = c.count;
   res.fitness = static_cast<double>(c.count) / static_cast<double>(sample.points.size());

@@ -56,7 +56,7 @@ std::vector<std::size_t> spatial_order(const std::vector<geom::Vec3>& pts) {
 
 void find_correspondences(const std::vector<geom::Vec3>& pts, const std::vector<geom::Vec3>& normals,
                           const Eigen::Isometry3d& T, const ScanSurface& scan, double gate_mm, double min_normal_cos,
-                          unsigned threads, Correspondences& out) {
+                          bool cad_plane, unsigned threads, Correspondences& out) {
   const std::size_t n = pts.size();
   out.p.resize(n), out.q.resize(n), out.np.resize(n), out.nq.resize(n), out.d.resize(n), out.valid.resize(n);
   out.w.assign(n, 0.0);
@@ -79,9 +79,19 @@ void find_correspondences(const std::vector<geom::Vec3>& pts, const std::vector<
         out.valid[i] = 0;
         continue;
       }
-      out.q[i] = m.point;
-      out.nq[i] = m.normal;
-      out.d[i] = m.distance_mm;
+      if (cad_plane && out.np[i].squaredNorm() > 0.25) {
+        // The scan point's distance from the CAD's tangent plane (exact on a planar face, however
+        // far along it the point lies), not the CAD point's from the scan point's estimated one.
+        const geom::Vec3 n = out.np[i].normalized();
+        const double h = n.dot(p - m.source);
+        if (std::abs(h) > gate_mm) {
+          out.valid[i] = 0;
+          continue;
+        }
+        out.q[i] = p - h * n, out.nq[i] = n, out.d[i] = std::abs(h);
+      } else {
+        out.q[i] = m.point, out.nq[i] = m.normal, out.d[i] = m.distance_mm;
+      }
       ++c;
     }
     counts[k] = c;

@@ -34,10 +34,16 @@ struct Correspondences {
 // and BVH nodes, which keeps them in cache.
 std::vector<std::size_t> spatial_order(const std::vector<geom::Vec3>& pts);
 
-// Each point moved by T and paired with the scan (ScanSurface::closest_tangent).
+// Each point moved by T and paired with the scan (ScanSurface::closest_tangent); with
+// cad_plane (and normals) the pair's plane is the point's own: q the foot of the scan point on
+// it, nq its normal.
 void find_correspondences(const std::vector<geom::Vec3>& pts, const std::vector<geom::Vec3>& normals,
                           const Eigen::Isometry3d& T, const ScanSurface& scan, double gate_mm, double min_normal_cos,
-                          unsigned threads, Correspondences& out);
+                          bool cad_plane, unsigned threads, Correspondences& out);
+// Whether options ask for pairs on the CAD's plane (point_to_plane with PairPlane::cad).
+inline bool pairs_on_cad_plane(const IcpOptions& o) {
+  return o.method == IcpMethod::point_to_plane && o.plane == PairPlane::cad;
+}
 
 double rmse_of(const Correspondences& c);
 // Fills c.w from the kernel; returns the scale used.

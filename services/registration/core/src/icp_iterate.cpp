@@ -71,7 +71,8 @@ IcpIterations iterate_icp(const IcpSample& sample, const ScanSurface& scan, cons
   std::vector<Eigen::Isometry3d> history{T};  // the last kCycleMax poses, oldest first
   for (int it = 0; it < options.max_iterations && !stopped; ++it) {
     auto tc = Clock::now();
-    find_correspondences(sample.points, sample.normals, T, scan, gate, /*every pair*/ -1, options.threads, c);
+    find_correspondences(sample.points, sample.normals, T, scan, gate, /*every pair*/ -1, pairs_on_cad_plane(options),
+                         options.threads, c);
     timing.correspondences_ms += ms_since(tc);
     if (c.count == 0) {
       out.stop = StopReason::no_overlap;

@@ -14,9 +14,12 @@ using geom::Vec3;
 Eigen::Matrix3d point_covariance(const TranslatedControlPoint& cp, const Conditioning& cond) {
   // The pose's covariance in the conditioning's coordinates x = [L·a; t] (a: rotation vector,
   // t: motion of the centre), and its effect at the point: dX = a × (X − c) + t.
+  // Along each direction: the error the scan's noise leaves, and how far the final pass's own
+  // pairs would still move the pose (Conditioning::unsettled_mm: the iterations' pairs that
+  // the final pass does not count held it there, a bias the noise does not show).
   Eigen::Matrix<double, 6, 6> pose = Eigen::Matrix<double, 6, 6>::Zero();
   for (int k = 0; k < 6; ++k) {
-    const double e = cond.expected_error_mm(k);
+    const double e = std::hypot(cond.expected_error_mm(k), cond.unsettled_mm(k));
     const bool weak = std::any_of(cond.weak.begin(), cond.weak.end(), [&](const WeakDirection& w) { return w.index == k; });
     if (weak || !std::isfinite(e)) continue;
     pose += e * e * cond.eigenvectors.col(k) * cond.eigenvectors.col(k).transpose();

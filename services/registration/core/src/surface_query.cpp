@@ -28,7 +28,7 @@ SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm, std::size_t hin
       const auto v = static_cast<std::size_t>(tri[j]);
       if ((s.cloud.points[v] - c->point).squaredNorm() < (s.cloud.points[best] - c->point).squaredNorm()) best = v;
     }
-    return SurfaceMatch{true, c->point, n, d.norm(), best};
+    return SurfaceMatch{true, c->point, n, d.norm(), best, c->point};
   }
   // The nearest point's plane, unless a point a little further lies on another surface (another
   // normal) that passes closer: near an edge the very nearest point may lie on the other face.
@@ -47,7 +47,7 @@ SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm, std::size_t hin
     const double lateral = (to_point - to_point.dot(pl.normal) * pl.normal).norm();
     if (std::abs(h) > gate_mm || lateral > s.max_lateral || std::abs(h) >= best) return;
     best = std::abs(h);
-    m = SurfaceMatch{true, p - h * pl.normal, pl.normal, std::abs(h), i};
+    m = SurfaceMatch{true, p - h * pl.normal, pl.normal, std::abs(h), i, s.cloud.points[i]};
   };
   // A hint whose plane's wide neighbourhood holds every candidate of p: each of p's c nearest
   // lies within 2·dh + others of the hint (dh: its distance from p; others: its own (c − 1)-th
@@ -101,7 +101,7 @@ SurfaceMatch ScanSurface::closest(const Vec3& p, double gate_mm, std::size_t hin
   if (m.found || first.ok) return m;
   // Only line-like neighbourhoods (one stripe): the nearest point itself.
   if (d2[0] > gate_mm * gate_mm) return m;
-  return SurfaceMatch{true, s.cloud.points[idx[0]], first.normal, std::sqrt(d2[0]), idx[0]};
+  return SurfaceMatch{true, s.cloud.points[idx[0]], first.normal, std::sqrt(d2[0]), idx[0], s.cloud.points[idx[0]]};
 }
 
 SurfaceMatch ScanSurface::closest_tangent(const Vec3& p, double gate_mm) const {
@@ -115,7 +115,7 @@ SurfaceMatch ScanSurface::closest_tangent(const Vec3& p, double gate_mm) const {
   const Vec3 to_point = p - s.cloud.points[i];
   const double h = to_point.dot(n);
   if (std::abs(h) > gate_mm || (to_point - h * n).norm() > s.max_lateral) return {};
-  return SurfaceMatch{true, p - h * n, n, std::abs(h), i};
+  return SurfaceMatch{true, p - h * n, n, std::abs(h), i, s.cloud.points[i]};
 }
 
 std::size_t ScanSurface::Impl::candidates_from(std::size_t hint, const Plane& h, const Vec3& p, double radius, std::size_t* idx,

@@ -24,9 +24,21 @@ enum class IcpMethod {
   symmetric,       // paper eq. 9, Rusinkiewicz 2019: (Rp − R⁻¹q)·(n_p + n_q), needs sample normals
 };
 enum class RobustKernel { none, huber, tukey };
+// Whose tangent plane a point-to-plane pair measures its distance on.
+enum class PairPlane {
+  cad,   // the CAD sample's (exact), through the scan point: n_cad·(R·p + t − q)
+  scan,  // the scan point's normal (Chen & Medioni's pair as a cloud of estimated normals gives it)
+};
 
 struct IcpOptions {
   IcpMethod method = IcpMethod::point_to_plane;
+  // point_to_plane's plane. The CAD's by default: its normals are exact, a scan's are estimates,
+  // worst at the edges and steps that fix a seam's place (a stripe scan's grid normals there are
+  // 30–45° off where the neighbouring stripe lies on another face), and those pairs pulled the
+  // pose: a lap seen with stripes at 45° ended 0.32° off from its true pose, with the CAD's
+  // plane 0.005°. The scan's normals still judge which pairs are compatible. Without sample
+  // normals, the scan's plane.
+  PairPlane plane = PairPlane::cad;
   int max_iterations = 50;
   double max_correspondence_mm = 10;  // gate: farther pairs are not correspondences
   // The final pass at the returned pose (fitness, RMSE, conditioning) counts no pair whose CAD

@@ -49,6 +49,9 @@ struct SurfaceMatch {
   // Index of the nearest point in use: a scan point (mesh vertex), or on a surfel surface a
   // surfel (not an index into cloud()); a hint for the next query (closest with a hint).
   std::size_t nearest = 0;
+  // The scan's own point the match stands on: the nearest point of a cloud (or surfel), the
+  // closest point of a mesh's triangle. ICP's pair on the CAD's tangent plane starts here.
+  geom::Vec3 source = geom::Vec3::Zero();
 };
 
 // A line hit for control points: point = origin + t·direction, or a seam's point near the line.
