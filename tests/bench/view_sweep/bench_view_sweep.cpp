@@ -99,9 +99,10 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   Tally single, deformed, multi, online;
   std::vector<double> z[2];  // measured points, single views, stripes across: across error / the method's 1σ, σ 2 and 8
-  int index = 0;
+  int index = 0, group = -1;
   for (JointType t : {JointType::tee, JointType::lap, JointType::outside_corner, JointType::butt}) {
     for (bool block : {false, true}) {
+      ++group;
       double best_single_across = 1e9;
       for (const auto& v0 : views) {
         for (double st : stripes) {
@@ -110,7 +111,11 @@ int main(int argc, char** argv) {
           c.joint.type = t, c.joint.locating_block = block;
           c.views = {{v0.elevation_deg, v0.azimuth_deg, st}};
           c.noise_sigma = index % 2 ? 8 : 2;
-          c.offset_deg = index % 3 == 0 ? 0.5 : 2, c.offset_mm = index % 3 == 0 ? 1 : 5;
+          // The placement alternates over pairs of views and from joint to joint (the noise from
+          // case to case), so every stripe angle and noise level meets both placements.
+          const auto view_index = static_cast<int>(&v0 - views.data());
+          const bool far = (view_index / 2 + group) % 2 == 1;
+          c.offset_deg = far ? 2 : 0.5, c.offset_mm = far ? 5 : 1;
           c.seed = static_cast<std::uint64_t>(index + 1);
           ++index;
           const auto o = sweep::run_case(c);
