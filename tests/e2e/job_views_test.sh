@@ -83,7 +83,10 @@ else
   fail "online job: errors $e_online mm, $(jq -c '{state, error, steps: [.steps[] | {name, state, error}]}' <<<"$job")"
 fi
 
-# 2. One scan from each pose, then both in one job (the turned pose first).
+# 2. One scan from each pose, then both in one job (the turned pose first). The jobs set an
+# incidence limit (the route's default has none), so that the turned pose sees less of the part
+# than the cell's and the union's cloud tells the two apart.
+one_scan="$(jq -c '.visible.max_incidence_deg = 75' <<<"$one_scan")"
 scan_b="$(jq -c --arg image "$image_b" '{image: $image, calibration, robot_pose, hand_eye}' "$work/cell-turned.json")"
 job_a="$(run_job "$one_scan")"
 job_b="$(run_job "$(jq -c --argjson b "$scan_b" '.scans = [$b]' <<<"$one_scan")")"

@@ -211,13 +211,12 @@ CaseOutcome run_case(const SweepCase& sc) {
   auto frames = path::build_path(inputs, {});
   if (!frames) return finish("no path");
   // The job's visible step: the union of every scanner's view (camera + projector), grazing
-  // surface left out, and each control point's visibility.
+  // surface included as the job's is, and each control point's visibility.
   cad::VisibilityOptions vis;
   vis.view = camera_view(T_base_S[0], calib);
   vis.second_centre = T_base_S[0] * Vec3(calib.Dp, 0, 0);
   for (std::size_t v = 1; v < T_base_S.size(); ++v)
     vis.more_views.push_back({camera_view(T_base_S[v], calib), T_base_S[v] * Vec3(calib.Dp, 0, 0)});
-  vis.max_incidence_deg = 75;
   vis.max_points = 20000;
   auto visible = cad::sample_visible_surface(scene, cad, vis);
   if (!visible) return finish("nothing visible");

@@ -60,7 +60,7 @@ TEST(VisibleRequest, EveryImageScanIsAViewWithItsProjector) {
   EXPECT_TRUE(point(second["second_centre"]).isApprox(Vector3d(0, 500, 0), 1e-9));
   EXPECT_EQ((*body)["max_points"], 5000);  // the job's sampling options pass through
   EXPECT_EQ((*body)["seed"], 4);
-  EXPECT_EQ((*body)["max_incidence_deg"], 75);  // a stripe scanner's limit, unless the job sets it
+  EXPECT_FALSE(body->contains("max_incidence_deg"));  // no limit (grazing faces hold stripes), unless the job sets one
   job["visible"]["max_incidence_deg"] = 60;
   EXPECT_EQ((*visible_request(job))["max_incidence_deg"], 60);
 }

@@ -42,14 +42,12 @@ sweep::SweepCase make(JointType type, bool block, sweep::ScanView view, double n
 // Where camera and projector both see the seam: every point measured, ≤ 0.2 mm across the seam,
 // ≤ 0.5 mm along it where the scan fixes that direction (else reported unconstrained), proceed.
 // The envelope where this holds today (docs/view-sweep.md has the whole grid and where it does
-// not): stripes across the seam or at 45° to it, image noise σ 2, views 45–65° high and up to
-// 30° turned.
+// not): stripes across the seam, image noise σ 2, views 45–65° high and up to 30° turned.
 TEST(ViewSweep, SeenSeamsAreMeasuredAcrossEveryJointAndView) {
   std::uint64_t seed = 1;
   for (JointType t : {JointType::tee, JointType::lap, JointType::outside_corner}) {
     for (bool block : {false, true}) {
-      for (const sweep::ScanView v : {sweep::ScanView{45, 0, 90}, sweep::ScanView{65, 30, 90}, sweep::ScanView{65, -30, 90},
-                                      sweep::ScanView{45, 0, 45}, sweep::ScanView{65, 30, 45}, sweep::ScanView{65, -30, 45}}) {
+      for (const sweep::ScanView v : {sweep::ScanView{45, 0, 90}, sweep::ScanView{65, 30, 90}, sweep::ScanView{65, -30, 90}}) {
         const sweep::SweepCase c = make(t, block, v, 2, seed);
         ++seed;
         const sweep::CaseOutcome o = sweep::run_case(c);

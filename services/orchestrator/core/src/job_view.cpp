@@ -12,7 +12,6 @@ using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
 constexpr int kViewPixels = 1024;
-constexpr double kScannerMaxIncidenceDeg = 75;
 
 nlohmann::json camera(const Isometry3d& T_base_cam, double f, double cx, double cy, int width, int height) {
   return {{"pose", geom::encode_pose(T_base_cam)}, {"fx", f}, {"fy", f}, {"cx", cx},
@@ -92,9 +91,9 @@ tl::expected<nlohmann::json, std::string> visible_request(const nlohmann::json& 
       }
     }
     if (body && !more.empty()) (*body)["more_views"] = std::move(more);
-    // A stripe scanner measures nothing at grazing incidence (the stripes smear past the
-    // decoder's width check): CAD surface seen only that way has no scan to match.
-    if (body) (*body)["max_incidence_deg"] = kScannerMaxIncidenceDeg;
+    // No incidence limit: a face the scanner sees at grazing incidence (a web from above, a
+    // plate's edge face) still holds stripe points, and it is often the one face that fixes the
+    // part across the seam (decisions.md, "The visible CAD surface").
   }
   if (!body) return body;
   if (job.contains("visible")) {  // sampling options pass through
