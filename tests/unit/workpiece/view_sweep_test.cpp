@@ -66,18 +66,21 @@ TEST(ViewSweep, SeenSeamsAreMeasuredAcrossEveryJointAndView) {
 // Image noise σ 8: this scanner's short baseline (Ds 50 at 600 mm) turns it into ~0.4 mm of
 // depth noise a point, too much for 0.2 mm everywhere. Whatever the view, a case either meets
 // every criterion or is flagged (the scan's noise named in an `uncertain` reason where that is
-// why): never a wrong proceed.
+// why, as with stripes nearly along the seam): never a wrong proceed. With stripes across, the
+// CAD's faces moved onto a few stripes' points place the seam well enough to proceed.
 TEST(ViewSweep, NoisyImagesProceedOnlyWhereTheyMeetTheCriteria) {
   std::uint64_t seed = 300;
-  int uncertain = 0;
+  int uncertain = 0, proceed_across = 0;
   for (JointType t : {JointType::tee, JointType::lap, JointType::outside_corner}) {
-    for (const sweep::ScanView v : {sweep::ScanView{45, 0, 90}, sweep::ScanView{65, 30, 90}, sweep::ScanView{65, -30, 90}}) {
+    for (const sweep::ScanView v : {sweep::ScanView{45, 0, 90}, sweep::ScanView{65, 30, 90}, sweep::ScanView{65, -30, 90},
+                                    sweep::ScanView{45, 0, 15}, sweep::ScanView{65, 30, 15}}) {
       const sweep::SweepCase c = make(t, false, v, 8, seed++);
       const sweep::CaseOutcome o = sweep::run_case(c);
       print(c, o);
       SCOPED_TRACE(label(c));
       for (const auto& r : o.reasons) uncertain += r.find("leaves its place uncertain") != std::string::npos;
       if (o.verdict != "proceed") continue;
+      proceed_across += v.stripe_deg == 90;
       EXPECT_EQ(o.coverage(), 1.0);
       EXPECT_LE(o.max_across_mm(), 0.2);
       if (o.along_constrained) {
@@ -86,6 +89,7 @@ TEST(ViewSweep, NoisyImagesProceedOnlyWhereTheyMeetTheCriteria) {
     }
   }
   EXPECT_GT(uncertain, 0);  // the reason is given where it applies
+  EXPECT_GE(proceed_across, 6);  // of 9 with stripes across
 }
 
 // Views turned 60° along the seam and stripes oblique to it (45°), σ 2: where such a case

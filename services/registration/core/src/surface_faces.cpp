@@ -69,6 +69,10 @@ LineHit ScanSurface::intersect_line_on_faces(const Vec3& p, const Vec3& d, doubl
   std::vector<std::pair<std::size_t, float>> found;
   std::vector<std::size_t> idx;
   std::vector<double> e;
+  // The two faces' seam widens while it gets less noisy: the faces are planes whose tilt the
+  // registered CAD gives, so points a few stripes along the seam still measure their offsets
+  // (at image noise σ 8, one stripe each side left most points uncertain).
+  LineHit widest;
   for (double r = std::max(1.0, s.spacing);; r = std::min(2 * r, kMaxRadiusMm)) {
     idx.clear();
     for (double t = -search_mm - r; t <= search_mm + r; t += r) {  // balls of r·√2 every r cover the cylinder
@@ -111,9 +115,13 @@ LineHit ScanSurface::intersect_line_on_faces(const Vec3& p, const Vec3& d, doubl
       if (corner && corner->lateral_mm <= kSeamCaptureMm && std::abs(corner->t) <= search_mm) {
         LineHit h = seam_hit(*corner, nA, nB, d);
         h.covariance = corner->covariance(fit[0].variance, fit[1].variance);
-        return h;
+        if (widest.hit && !(h.covariance.trace() < widest.covariance.trace())) return widest;
+        widest = h;
+        if (r >= kMaxRadiusMm) return widest;
+        continue;
       }
     }
+    if (widest.hit) return widest;
     // One of two faces found: a wider cylinder may reach the other's points.
     if (faces.size() == 2 && fit[0].ok != fit[1].ok && r < kMaxRadiusMm) continue;
     // Still one, where the point is the CAD's corner of the two (a fillet's, not a butt joint's

@@ -111,7 +111,8 @@ class ScanSurface {
   // at grazing incidence): the CAD's faces there (registered, one or two) keep their normals and
   // are each moved along it to the scan points near the line that lie on it (within 3 mm, normals
   // within 30°, clear of the other face); the line meets the moved face, or at two faces the
-  // result is their corner line's point nearest to it (seam). Needs 6 points a face.
+  // result is their corner line's point nearest to it (seam), from the cylinder around the line
+  // (radius doubling up to 24 mm) whose fit is least noisy. Needs 6 points a face.
   [[nodiscard]] LineHit intersect_line_on_faces(const geom::Vec3& p, const geom::Vec3& d, double search_mm,
                                                 std::span<const ModelFace> faces) const;
 
