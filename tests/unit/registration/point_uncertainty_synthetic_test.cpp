@@ -1,7 +1,8 @@
 // How well the scan places a control point, and what ICP may learn from it (issue 15): the local
 // fit's covariance against the spread of its answers over many noisy scans of the same surface
 // (Monte Carlo, the independent expectation), the verdict's `uncertain` rule, and ICP pairs with
-// incompatible normals (a CAD side face against the top face's points beside its edge).
+// incompatible normals (a CAD side face against the top face's points beside its edge), and pairs
+// measured on the CAD's planes where the scan's normals are off at the edges.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -172,6 +173,56 @@ TEST(IcpNormals, UnseenSideFacesDoNotFixThePose) {
   auto all = register_icp(cad, *s, Eigen::Isometry3d::Identity(), o);
   ASSERT_TRUE(all);
   EXPECT_EQ(weak_axes(*all), (std::array<int, 3>{0, 0, 1}));
+}
+
+}  // namespace
+}  // namespace seampath::registration
+
+namespace seampath::registration {
+namespace {
+
+// ICP on the CAD's tangent planes (PairPlane::cad): three faces of a block's corner, scanned
+// with a known pose, each scan point's normal exact except within 3 mm of an edge, where it is
+// tilted 35° towards the neighbouring face (as a stripe scan's grid normals are where the next
+// stripe lies on the other face). The pairs measured on the CAD's exact planes recover the pose;
+// measured on the scan's normals, the edges' pairs pull it off.
+TEST(IcpPlanes, ScanNormalsOffAtTheEdgesDoNotPullThePose) {
+  std::mt19937_64 rng(7);
+  geom::PointCloud cad;
+  add_face(cad, Vec3(0, 0, 40), Vec3::UnitX(), 60, Vec3::UnitY(), 60, Vec3::UnitZ(), 1.5, 0, rng);   // top
+  add_face(cad, Vec3(0, 0, 0), Vec3::UnitY(), 60, Vec3::UnitZ(), 40, -Vec3::UnitX(), 1.5, 0, rng);  // x = 0
+  add_face(cad, Vec3(0, 0, 0), Vec3::UnitX(), 60, Vec3::UnitZ(), 40, -Vec3::UnitY(), 1.5, 0, rng);  // y = 0
+  geom::PointCloud part;
+  add_face(part, Vec3(0, 0, 40), Vec3::UnitX(), 60, Vec3::UnitY(), 60, Vec3::UnitZ(), 0.7, 0.01, rng);
+  add_face(part, Vec3(0, 0, 0), Vec3::UnitY(), 60, Vec3::UnitZ(), 40, -Vec3::UnitX(), 0.7, 0.01, rng);
+  add_face(part, Vec3(0, 0, 0), Vec3::UnitX(), 60, Vec3::UnitZ(), 40, -Vec3::UnitY(), 0.7, 0.01, rng);
+  // Near an edge of the block (x = 0, y = 0 or z = 40), the normal leans 35° towards the other face.
+  for (std::size_t i = 0; i < part.points.size(); ++i) {
+    const Vec3& p = part.points[i];
+    Vec3& n = part.normals[i];
+    const Vec3 towards = std::abs(p.x()) < 3 && n.x() == 0 ? Vec3(-1, 0, 0)
+                         : std::abs(p.y()) < 3 && n.y() == 0 ? Vec3(0, -1, 0)
+                         : std::abs(p.z() - 40) < 3 && n.z() == 0 ? Vec3(0, 0, 1)
+                                                                  : Vec3::Zero();
+    if (!towards.isZero()) n = (std::cos(35 * std::numbers::pi / 180) * n + std::sin(35 * std::numbers::pi / 180) * towards).normalized();
+  }
+  const Eigen::Isometry3d truth = Eigen::Translation3d(0.8, -0.6, 0.5) * Eigen::AngleAxisd(0.01, Vec3(1, 2, 3).normalized());
+  auto s = ScanSurface::from_cloud(geom::transformed(std::move(part), truth));
+  ASSERT_TRUE(s);
+  IcpOptions o;
+  o.max_iterations = 100;
+  auto on_cad = register_icp(cad, *s, Eigen::Isometry3d::Identity(), o);
+  o.plane = PairPlane::scan;
+  auto on_scan = register_icp(cad, *s, Eigen::Isometry3d::Identity(), o);
+  ASSERT_TRUE(on_cad);
+  ASSERT_TRUE(on_scan);
+  const auto [cad_deg, cad_mm] = pose_difference(on_cad->T_scan_cad, truth);
+  const auto [scan_deg, scan_mm] = pose_difference(on_scan->T_scan_cad, truth);
+  std::printf("on the CAD's planes %.4f° %.4f mm (%d iterations); on the scan's normals %.4f° %.4f mm (%d)\n", cad_deg, cad_mm,
+              on_cad->iterations, scan_deg, scan_mm, on_scan->iterations);
+  EXPECT_LT(cad_deg, 0.005);
+  EXPECT_LT(cad_mm, 0.01);
+  EXPECT_GT(scan_mm + 10 * scan_deg, 3 * (cad_mm + 10 * cad_deg));  // the scan's normals are what cost it
 }
 
 }  // namespace
