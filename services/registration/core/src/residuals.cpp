@@ -121,7 +121,7 @@ tl::expected<SurfaceResiduals, Error> surface_residuals(const std::vector<geom::
       // same between stripes, where the sample lies millimetres beside its nearest points and a
       // plane's tilt error of a few degrees, times that distance, would count as the CAD's.
       if (!use_cad_normal) continue;
-      const geom::Vec3 beside = scan.cloud().points[m.nearest] - p;
+      const geom::Vec3 beside = m.source - p;  // the nearest scan point itself
       if (n.dot(m.normal) < kPlaneTrustCos || (beside - beside.dot(n) * n).squaredNorm() > kFarMm * kFarMm) between[i] = 1;
     }
   });
