@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <optional>
@@ -15,7 +16,9 @@
 namespace seampath::registration {
 namespace {
 constexpr double kAcrossShare = 0.5;  // of a weak direction's motion at a control point, across the seam
-constexpr std::size_t kMinFaceSamples = 100;  // a face with fewer matched samples is not judged
+constexpr std::size_t kMinFaceSamples = 100;  // a face with fewer matched samples is judged only if well measured
+constexpr std::size_t kMinSmallFaceSamples = 50;  // one with fewer, never
+constexpr double kMedianStandardError = 1.2533;   // × σ/√n: a Gaussian sample's median
 constexpr double kAlongWeakCos = 0.5;        // a face whose normal is within 60° of a weak translation
 }  // namespace
 
@@ -94,7 +97,15 @@ tl::expected<VerifyResult, Error> verify(const geom::PointCloud& cad_sample, con
   }
   if (registered && options.verdict.max_face_offset_mm > 0) {
     const std::size_t min_samples = std::max<std::size_t>(kMinFaceSamples, out.residuals.used / 50);
-    for (const detail::FaceOffset& f : detail::face_offsets(cad_sample, out.residuals.offset_mm, min_samples)) {
+    for (const detail::FaceOffset& f : detail::face_offsets(cad_sample, out.residuals.offset_mm, kMinSmallFaceSamples)) {
+      // A small face (a block's side, a plate's edge) counts where its points agree: their
+      // scatter within the tolerance and their median known to a tenth of it (the median's
+      // standard error, 1.2533·σ/√n).
+      const double tolerance = options.verdict.max_face_offset_mm;
+      const bool well_measured =
+          f.spread_mm <= tolerance &&
+          kMedianStandardError * f.spread_mm / std::sqrt(static_cast<double>(f.samples)) <= 0.1 * tolerance;
+      if (f.samples < min_samples && !well_measured) continue;
       if (!(std::abs(f.offset_mm) > options.verdict.max_face_offset_mm)) continue;
       const geom::Vec3 n = out.icp.T_scan_cad.linear() * f.normal, c = out.icp.T_scan_cad * f.centre;
       // A face that faces along a direction the scan does not fix (a block's end face, seen by a
