@@ -247,6 +247,7 @@ Eigen::Matrix3d crossing_covariance(const Plane& pl, const Vec3& x, const Vec3& 
 struct Crossing {
   bool ok = false;
   double t = 0;
+  double nearest_mm = 0;  // from the crossing to the plane's nearest inlier
 };
 
 // The line's crossing with a plane, if not grazing, within the search and near its inliers
@@ -261,7 +262,7 @@ Crossing cross(const Local& s, const Plane& pl, const Vec3& p, const Vec3& d, do
   double nearest = std::numeric_limits<double>::infinity();
   for (const std::uint32_t i : pl.inliers) nearest = std::min(nearest, (s.q[i] - x).squaredNorm());
   if (nearest > support * support) return {};
-  if (nearest <= kEdgeSlackMm * kEdgeSlackMm) return {true, t};
+  if (nearest <= kEdgeSlackMm * kEdgeSlackMm) return {true, t, std::sqrt(nearest)};
   // Between the points (stripes) only inside their footprint, up to its edge: seen from x in the
   // plane, the inliers leave no empty sector wider than kMaxGapDeg (a half-plane at an edge,
   // a seam's corner; more where x lies past the edge), so a plate is not extended beyond it.
@@ -276,7 +277,7 @@ Crossing cross(const Local& s, const Plane& pl, const Vec3& p, const Vec3& d, do
   double gap = angles.front() + 2 * M_PI - angles.back();
   for (std::size_t k = 1; k < angles.size(); ++k) gap = std::max(gap, angles[k] - angles[k - 1]);
   if (gap > kMaxGapDeg * M_PI / 180) return {};
-  return {true, t};
+  return {true, t, std::sqrt(nearest)};
 }
 
 }  // namespace
@@ -357,7 +358,7 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
       out.miss = "the approach line does not cross the scanned surface near its points";
       return out;
     }
-    out.hit = true, out.t = ca.t, out.point = p + ca.t * d, out.normal = A.normal;
+    out.hit = true, out.t = ca.t, out.point = p + ca.t * d, out.normal = A.normal, out.support_mm = ca.nearest_mm;
     out.covariance = crossing_covariance(A, out.point, d);
     return out;
   }
@@ -387,6 +388,7 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
   }
   const Plane& hitp = (ca.ok && c.t == ca.t) ? A : B;
   out.hit = true, out.t = c.t, out.point = p + c.t * d, out.normal = hitp.normal;
+  out.support_mm = (ca.ok && c.t == ca.t) ? ca.nearest_mm : cb.nearest_mm;
   out.covariance = crossing_covariance(hitp, out.point, d);
   return out;
 }
@@ -435,6 +437,7 @@ LineProbe PointProbe::probe_ray(const Vec3& o, const Vec3& d, double t0, double 
       r.t += t;
       return r;
     }
+    if (r.ambiguous) return r;  // not marched on past a surface it could not place
     last = r;
   }
   return last;
@@ -461,6 +464,65 @@ LineProbe probe_line_growing(std::span<const Vec3> points, std::span<const Vec3>
     }
     return probe_line(q, n, p, d, search_mm, r, o);
   };
+  if (!o.prefer_near_point) {
+    // No point of its own to prefer (a pick's ray): every radius is tried. A seam's point found at
+    // any of them is a feature of the part (two fitted planes whose corner line passes within
+    // seam_capture_mm of the line, which unrelated surfaces rarely do): the narrowest cylinder's,
+    // the least disturbed by other features, or a wider one's that agrees and is less noisy. Without one, the planes' crossings must agree: a
+    // narrow cylinder's few stripes can fit a plane across a corner (two stripes along the seam,
+    // one on each face, whose grid normals follow them), a wide one can reach a plate's top
+    // beyond its edge. Where they disagree, or one radius alone finds the plane and the line
+    // crosses it away from its points, nothing is taken.
+    std::vector<LineProbe> hits;
+    std::optional<LineProbe> seam;
+    for (double r = o.radius_mm;; r *= 2) {
+      r = std::min(r, o.max_radius_mm);
+      LineProbe h = at_radius(r);
+      if (h.hit && h.seam) {
+        // Wider cylinders hold more of the same two faces: the least noisy seam that agrees.
+        // Agreeing: within kConfirmMm, or 3σ of the two fits' noise.
+        const auto agrees = [&] {
+          const double apart = (h.point - seam->point).norm();
+          return apart <= std::max(kConfirmMm, 3 * std::sqrt(h.covariance.trace() + seam->covariance.trace()));
+        };
+        if (!seam) seam = std::move(h);
+        else if (agrees() && h.covariance.trace() < seam->covariance.trace()) seam = std::move(h);
+        else if (!agrees()) break;
+      } else if (seam) {
+        break;
+      } else if (h.hit) {
+        hits.push_back(std::move(h));
+      } else if (hits.empty()) {
+        last = std::move(h);
+      }
+      if (r >= o.max_radius_mm) break;
+    }
+    if (seam) return *seam;
+    if (hits.empty()) return last;
+    // One radius alone, and the crossing not among its plane's points: unconfirmed.
+    if (hits.size() == 1 && hits.front().support_mm > kEdgeSlackMm) {
+      LineProbe none;
+      none.miss = "the scan's points around the line fit a surface at one radius only (" +
+                  std::to_string(static_cast<int>(hits.front().radius_mm)) + " mm), crossed " +
+                  std::to_string(static_cast<int>(std::round(hits.front().support_mm))) + " mm from its points";
+      none.ambiguous = true, none.points = hits.front().points, none.radius_mm = hits.front().radius_mm;
+      return none;
+    }
+    const LineProbe* best = &hits.front();
+    for (const LineProbe& h : hits) {
+      if ((h.point - hits.front().point).norm() > kConfirmMm) {
+        LineProbe none;
+        none.miss = "the scan's points around the line fit surfaces " +
+                    std::to_string(static_cast<int>(std::round((h.point - hits.front().point).norm()))) +
+                    " mm apart at radii " + std::to_string(static_cast<int>(hits.front().radius_mm)) + " and " +
+                    std::to_string(static_cast<int>(h.radius_mm)) + " mm";
+        none.ambiguous = true, none.points = h.points, none.radius_mm = h.radius_mm;
+        return none;
+      }
+      if (h.covariance.trace() < best->covariance.trace()) best = &h;
+    }
+    return *best;
+  }
   for (double r = o.radius_mm; r <= o.max_radius_mm * (1 + 1e-9); r *= 2) {
     last = at_radius(r);
     if (last.hit) {

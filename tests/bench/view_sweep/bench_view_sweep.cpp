@@ -41,9 +41,13 @@ const char* joint_text(const workpiece::JointOptions& j) {
   return buf;
 }
 
+// seen: the control points the truth sees, of all; "!" where a point seen was missed or one
+// unseen was measured.
 void row(const sweep::SweepCase& c, const sweep::CaseOutcome& o, const char* what) {
-  std::printf("| %s | %s | %s | %.0f | %.1f° %.1f mm | %.2f | %.3f | %.3f%s | %s | %.3f | %.3f | %.0f |\n", what, joint_text(c.joint),
-              view_text(c.views).c_str(), c.noise_sigma, c.offset_deg, c.offset_mm, o.coverage(), o.max_across_mm(),
+  const bool mismatch = std::any_of(o.points.begin(), o.points.end(), [](const auto& p) { return p.missed == p.seen; });
+  std::printf("| %s | %s | %s | %.0f | %.1f° %.1f mm | %zu/%zu%s | %.2f | %.3f | %.3f%s | %s | %.3f | %.3f | %.0f |\n", what,
+              joint_text(c.joint), view_text(c.views).c_str(), c.noise_sigma, c.offset_deg, c.offset_mm, o.seen(),
+              o.points.size(), mismatch ? "!" : "", o.coverage(), o.max_across_mm(),
               o.max_along_mm(), o.along_constrained ? "" : " (u)", o.verdict.c_str(), o.global_rmse_mm, o.local_rmse_mm,
               o.job_ms);
 }
@@ -80,7 +84,8 @@ int one_case(char** a, int n) {
               o.pose_error_mm, o.icp_iterations, o.icp_stop.c_str(), o.failure.c_str());
   std::printf("%s\n", o.residuals.c_str());
   for (std::size_t k = 0; k < o.points.size(); ++k)
-    std::printf("  cp %zu: %s across %.3f (1σ %.3f) along %+.3f %s %s\n", k, o.points[k].missed ? "missed" : "measured",
+    std::printf("  cp %zu (%s): %s across %.3f (1σ %.3f) along %+.3f %s %s\n", k, o.points[k].seen ? "seen" : "unseen",
+                o.points[k].missed ? "missed" : "measured",
                 o.points[k].across_mm, o.points[k].uncertainty_mm, o.points[k].along_mm, o.points[k].how.c_str(),
                 o.points[k].reason.c_str());
   for (const auto& r : o.reasons) std::printf("  reason: %s\n", r.c_str());
@@ -95,8 +100,8 @@ int main(int argc, char** argv) {
                                                    : std::vector<sweep::ScanView>{{30, 0, 90}, {45, 0, 90}, {65, 30, 90}, {65, -30, 90},
                                                                                   {85, 0, 90}, {45, 60, 90}, {45, -60, 90}, {30, -60, 90}};
   const double stripes[] = {90, 45, 15};
-  std::printf("| case | joint | views (elevation/azimuth/stripe °) | noise σ | off nominal | coverage | across mm | along mm | verdict | global RMSE | local RMSE | job ms |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| case | joint | views (elevation/azimuth/stripe °) | noise σ | off nominal | seen | coverage | across mm | along mm | verdict | global RMSE | local RMSE | job ms |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   Tally single, deformed, multi, online;
   std::vector<double> z[2];  // measured points, single views, stripes across: across error / the method's 1σ, σ 2 and 8
   int index = 0, group = -1;
@@ -122,11 +127,18 @@ int main(int argc, char** argv) {
           row(c, o, "view");
           ++single.cases;
           single.proceed += o.verdict == "proceed";
-          const bool good = o.coverage() == 1 && o.max_across_mm() <= 0.2 && o.verdict == "proceed" &&
-                            (!o.along_constrained || o.max_along_mm() <= 0.5);
+          // Every point seen measured within the bounds, every point unseen missed; proceed
+          // where every point is seen.
+          const bool good = o.measured_where_seen(0.2, 0.5) && (o.verdict == "proceed" || o.seen() < o.points.size());
           single.good += good;
           for (const auto& p : o.points)
             if (!p.missed && p.uncertainty_mm > 0 && st == 90) z[c.noise_sigma > 4].push_back(p.across_mm / p.uncertainty_mm);
+          // The same scan picked online: rays at the true seam, on the scan's points alone.
+          c.online = true;
+          const auto on = sweep::run_case(c);
+          row(c, on, "online");
+          ++online.cases;
+          online.good += on.measured_where_seen(0.2, 0.5);
           if (v0.elevation_deg == 45 && v0.azimuth_deg == 0 && st == 90) best_single_across = o.max_across_mm();
         }
       }
@@ -161,23 +173,13 @@ int main(int argc, char** argv) {
           multi.good += o.coverage() >= one.coverage() && o.max_across_mm() <= one.max_across_mm() + 0.05;
         }
       }
-      // Online mode: rays at the true seam, picked on the scan's points.
-      for (const auto& v : {sweep::ScanView{45, 0, 90}, sweep::ScanView{65, 30, 45}}) {
-        sweep::SweepCase c;
-        c.joint.type = t, c.joint.locating_block = block;
-        c.online = true;
-        c.views = {v};
-        c.seed = static_cast<std::uint64_t>(3000 + index++);
-        const auto o = sweep::run_case(c);
-        row(c, o, "online");
-        ++online.cases;
-        online.good += o.coverage() == 1 && o.max_across_mm() <= 0.2 && o.max_along_mm() <= 0.5;
-      }
+      index += 2;  // the seeds of the two online cases this grid had until 2026-12-23: the grid stays as it was
       (void)best_single_across;
     }
   }
   std::printf("\nsingle views: %d cases, %d proceed, %d meet every criterion of issue 15 (all points measured, "
-              "across ≤ 0.2 mm, along ≤ 0.5 mm where constrained, proceed)\n",
+              "where the truth sees them and missed where not, across ≤ 0.2 mm, along ≤ 0.5 mm where constrained, "
+              "proceed where every point is seen)\n",
               single.cases, single.proceed, single.good);
   for (int k = 0; k < 2; ++k) {
     std::sort(z[k].begin(), z[k].end());
@@ -190,7 +192,8 @@ int main(int argc, char** argv) {
   std::printf("deformed parts: %d cases, %d flagged\n", deformed.cases, deformed.good);
   std::printf("multi-view jobs: %d cases, %d at least as complete and as accurate across the seam as the first view alone\n",
               multi.cases, multi.good);
-  std::printf("online picks: %d cases, %d with every pick within 0.2 mm across and 0.5 mm along the true seam\n",
+  std::printf("online picks: %d cases, %d with every pick made where the truth sees the seam, refused where not, "
+              "within 0.2 mm across and 0.5 mm along the true seam\n",
               online.cases, online.good);
   return 0;
 }

@@ -57,6 +57,15 @@ double CaseOutcome::max_across_mm() const {
     if (!p.missed) m = std::max(m, p.across_mm);
   return m;
 }
+std::size_t CaseOutcome::seen() const {
+  return static_cast<std::size_t>(std::count_if(points.begin(), points.end(), [](const PointOutcome& p) { return p.seen; }));
+}
+bool CaseOutcome::measured_where_seen(double across_mm, double along_mm) const {
+  return !points.empty() && std::all_of(points.begin(), points.end(), [&](const PointOutcome& p) {
+    if (p.missed != !p.seen) return false;
+    return p.missed || (p.across_mm <= across_mm && (!along_constrained || std::abs(p.along_mm) <= along_mm));
+  });
+}
 double CaseOutcome::max_along_mm() const {
   double m = 0;
   for (const auto& p : points)
@@ -144,6 +153,23 @@ CaseOutcome run_case(const SweepCase& sc) {
     }
     decoded.push_back(std::move(*dec));
   }
+  // The truth's visibility of each target: ray casts on the real part at its true pose from each
+  // scanner's camera and projector (online: the first view, whose scan is picked on).
+  std::vector<bool> seen(truth.size(), false);
+  {
+    const geom::TriangleMesh real_mesh = geom::transformed(real.mesh, T_true);
+    const raycast::RayScene real_scene(real_mesh);
+    const Vec3 out_true = T_true.linear() * nominal.approach_out;
+    std::vector<cad::ControlPointSight> sights;
+    for (const Vec3& t : truth) sights.push_back({t, t + 10 * out_true});
+    for (std::size_t v = 0; v < (sc.online ? 1 : T_base_S.size()); ++v) {
+      cad::VisibilityOptions vis;
+      vis.view = camera_view(T_base_S[v], calib);
+      vis.second_centre = T_base_S[v] * Vec3(calib.Dp, 0, 0);
+      const auto states = cad::point_visibility(real_scene, vis, sights);
+      for (std::size_t k = 0; states && k < seen.size(); ++k) seen[k] = seen[k] || (*states)[k] == cad::PointState::visible;
+    }
+  }
   const auto t0 = Clock::now();
   // The job's scan step outputs: the cloud (with grid normals) and the grid mesh, in the base frame.
   std::vector<geom::PointCloud> clouds;
@@ -177,6 +203,7 @@ CaseOutcome run_case(const SweepCase& sc) {
       if (po.missed) po.reason = "the ray meets no surface of the scan's points";
       const Vec3 seam = T_true.linear() * Vec3::UnitX(), e = picks[k].p2 - truth[k];
       po.along_mm = e.dot(seam), po.across_mm = (e - po.along_mm * seam).norm();
+      po.seen = seen[k];
       out.points.push_back(po);
     }
     out.verdict = "online";
@@ -259,6 +286,7 @@ CaseOutcome run_case(const SweepCase& sc) {
     po.how = how;
     const Vec3 e = cp.translated - truth[k];
     po.along_mm = e.dot(seam), po.across_mm = (e - po.along_mm * seam).norm();
+    po.seen = seen[k];
     out.points.push_back(po);
   }
   return out;

@@ -4,6 +4,7 @@
 // the true pose the simulator scanned the part at.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "seampath/sweep/view_sweep.hpp"
@@ -149,6 +150,26 @@ TEST(ViewSweep, TiltedPlatesAreFlaggedInEveryView) {
   }
 }
 
+// Shifted 1 mm across the seam, a plate is flagged where a face of the rest of the part that
+// fixes that direction is seen: the outside corner's locating block (its face towards the seam,
+// ~130 of the CAD sample's points: too few to count against the whole sample, but their
+// offsets agree to 0.04 mm) lies 1 mm off where the pose follows the shifted plate's large
+// outer face. Without the block nothing seen tells a shifted plate from a shifted part (the
+// points then go to the real corner, docs/view-sweep.md).
+TEST(ViewSweep, AShiftedPlateIsFlaggedByTheBlocksFace) {
+  std::uint64_t seed = 300;
+  for (const sweep::ScanView v : {sweep::ScanView{45, 0, 90}, sweep::ScanView{65, 30, 45}, sweep::ScanView{65, -30, 90}}) {
+    sweep::SweepCase c = make(JointType::outside_corner, true, v, 2, seed++);
+    c.joint.shift_mm = 1;
+    const sweep::CaseOutcome o = sweep::run_case(c);
+    print(c, o);
+    SCOPED_TRACE(label(c) + ", shifted 1 mm");
+    EXPECT_EQ(o.verdict, "flagged");
+    EXPECT_TRUE(std::any_of(o.reasons.begin(), o.reasons.end(),
+                            [](const std::string& r) { return r.find("is not the CAD's shape there") != std::string::npos; }));
+  }
+}
+
 // Seen from behind the web, the seam is hidden: every point missed, and the reason says why.
 TEST(ViewSweep, AHiddenSeamIsMissedWithItsReason) {
   const sweep::SweepCase c = make(JointType::tee, false, {45, 180, 90}, 2, 7);
@@ -190,11 +211,11 @@ TEST(ViewSweep, MoreViewsAreAtLeastAsAccurate) {
 // Online mode (no CAD): rays aimed at the true seam pick on the scan's own points, with the
 // points' grid normals (the scan step's mesh carries them), from views facing the seam and from
 // a view turned 30° with stripes at 45°. Where a pick is made it is on the seam; from the turned
-// view a pick whose ray meets only one face near the seam may be refused (coverage < 1), never
-// placed off it.
+// view a pick whose ray finds no surface that two radii agree on may be refused (coverage < 1),
+// never placed off it.
 TEST(ViewSweep, OnlinePicksLandOnTheSeam) {
   std::uint64_t seed = 200;
-  for (JointType t : {JointType::tee, JointType::lap, JointType::outside_corner}) {
+  for (JointType t : {JointType::tee, JointType::lap, JointType::outside_corner, JointType::butt}) {
     for (const sweep::ScanView v : {sweep::ScanView{45, 0, 90}, sweep::ScanView{65, 30, 45}}) {
       sweep::SweepCase c = make(t, false, v, 2, seed++);
       c.online = true;
@@ -205,6 +226,29 @@ TEST(ViewSweep, OnlinePicksLandOnTheSeam) {
       EXPECT_LE(o.max_across_mm(), 0.2);
       EXPECT_LE(o.max_along_mm(), 0.5);
     }
+  }
+}
+
+// Cases of the sweep's grid (bench_view_sweep, the same seeds and placements) where, until
+// 2026-12-23, a pick landed 5–11 mm off the seam: stripes nearly along it (15°) or at 45°, where
+// a narrow cylinder about the ray held two stripes, one on each face, in one plane across the
+// corner. A pick now takes a corner found at any radius up to 48 mm, a face's crossing only where
+// two radii agree or among its points: each pick made is on the seam, and some are made.
+TEST(ViewSweep, OnlinePicksAreNotPlacedOnAPlaneAcrossTheCorner) {
+  struct GridCase {
+    JointType type;
+    sweep::ScanView view;
+    double noise, deg, mm;
+    std::uint64_t seed;
+  };
+  for (const GridCase& g : {GridCase{JointType::tee, {30, 0, 15}, 2, 0.5, 1, 3}, GridCase{JointType::tee, {45, 0, 45}, 2, 0.5, 1, 5}}) {
+    sweep::SweepCase c = make(g.type, false, g.view, g.noise, g.seed);
+    c.offset_deg = g.deg, c.offset_mm = g.mm, c.online = true;
+    const auto o = sweep::run_case(c);
+    print(c, o);
+    SCOPED_TRACE(label(c));
+    EXPECT_GE(o.coverage(), 0.5);
+    EXPECT_LE(o.max_across_mm(), 0.2);
   }
 }
 

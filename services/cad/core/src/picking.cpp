@@ -19,6 +19,12 @@ using geom::Vec3;
 // Rays per block: RayScene hides its own memory latency inside a block, and pick() then
 // prefetches the block's face normals together (one cache miss each on a large mesh).
 constexpr std::size_t kBlock = 64;
+// A pick on scan points has no CAD faces to fit (the registration's control points do): with
+// stripes 20 mm apart crossing a seam at 45°, a web may hold one stripe's line within 24 mm of
+// the ray, which fixes no plane. The cylinder grows to 48 mm for a pick, and every radius is
+// tried (LineProbeOptions::prefer_near_point = false). Issue 15's online sweep, 192 views: 75 →
+// 101 with every pick made where the seam is seen and on it, 56 → 4 with a pick off the seam.
+constexpr double kPickMaxRadiusMm = 48;
 
 struct Boxes {
   geom::Aabb mesh;     // the hit must lie on the ray inside this one
@@ -129,7 +135,9 @@ std::vector<Pick> pick_on_points(const cloud::PointProbe& probe, const geom::Aab
                                  std::span<const raycast::Ray> rays, double clearance_mm) {
   if (!(clearance_mm > 0) || !std::isfinite(clearance_mm))
     throw std::invalid_argument("pick_on_points: the clearance must be a positive number of mm");
-  const cloud::LineProbeOptions options;
+  cloud::LineProbeOptions options;
+  options.max_radius_mm = kPickMaxRadiusMm;
+  options.prefer_near_point = false;
   geom::Aabb near = bounds, grown = bounds;
   if (!bounds.empty()) {
     near.min.array() -= options.max_radius_mm, near.max.array() += options.max_radius_mm;

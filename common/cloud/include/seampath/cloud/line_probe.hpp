@@ -35,6 +35,10 @@ struct LineProbeOptions {
   double kink_deg = 20;            // two planes whose normals differ this much form a corner
   double seam_capture_mm = 2.5;    // a corner line this close to the line is the point's seam
   double min_cosine = 0.2;         // a plane within ~78° of the line is too grazing to cross
+  // Where the cylinder's next radius finds another surface than the first: the hit nearer the
+  // line's point (a registered weld point, whose place the CAD gives); false for a line with no
+  // such point (a pick's ray): a seam's point over a plane's crossing, else no hit (ambiguous).
+  bool prefer_near_point = true;
 };
 
 struct LineProbe {
@@ -45,6 +49,7 @@ struct LineProbe {
   bool seam = false;                // the point is on a corner line between two fitted planes
   double lateral_mm = 0;            // distance of the point from the line (0 unless seam)
   double radius_mm = 0;             // the cylinder that gave it
+  double support_mm = 0;            // a plane's crossing: from the point to that plane's nearest point (0 at a seam)
   // Of point, mm², from the scan's noise in the fitted planes (their offsets' standard errors):
   // along the line for a plane's crossing, across the corner line for a seam's point. What the
   // line's own position adds (the registration's) is the caller's.
@@ -52,6 +57,7 @@ struct LineProbe {
   std::size_t points = 0;           // scan points in that cylinder
   int planes = 0;                   // planes fitted there
   std::string miss;                 // why nothing was found (empty on a hit)
+  bool ambiguous = false;           // missed because two radii found different surfaces
 };
 
 // The corner line of two planes nA·x = dA and nB·x = dB (unit normals): its point nearest to the

@@ -40,6 +40,9 @@ struct PointOutcome {
   double along_mm = 0;         // signed, along the seam
   double uncertainty_mm = 0;   // the method's own 1σ across the seam (verify)
   std::string how;             // how it was measured: seam / plane / model faces, offset and lateral (diagnostics)
+  // The truth, apart from the method: the real part's seam point there is seen by a camera and
+  // lit by its projector (ray casts on the real part at its true pose; online: the first view).
+  bool seen = false;
 };
 
 struct CaseOutcome {
@@ -59,6 +62,10 @@ struct CaseOutcome {
   [[nodiscard]] double coverage() const;    // share of control points measured
   [[nodiscard]] double max_across_mm() const;
   [[nodiscard]] double max_along_mm() const;
+  [[nodiscard]] std::size_t seen() const;   // control points the truth says are seen
+  // Every point seen is measured and every point unseen is missed (never a guess), the points
+  // measured within across_mm (and along_mm, where the case constrains that direction).
+  [[nodiscard]] bool measured_where_seen(double across_mm, double along_mm) const;
 };
 
 // The scanner of the trials: Ds 50, Dp 600, W 20, P 1/2000, 1280 × 1024, depth range

@@ -1,0 +1,59 @@
+// Picks on a scan's points (online mode, issue 15): a pick's ray has no point of its own to
+// prefer, so the probe tries every radius up to 48 mm and takes a corner found at any of them, a
+// face's crossing only where two radii agree. The clouds are stripes as a structured-light
+// scanner leaves them, lines 20 mm apart, 0.25 mm between points; the expected hits are by hand.
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "seampath/cad/picking.hpp"
+#include "seampath/cloud/line_probe.hpp"
+
+namespace seampath::cad {
+namespace {
+
+using geom::Vec3;
+
+// A line of points from a + s·e, s ∈ [0, length], every 0.25 mm.
+void line(std::vector<Vec3>& out, const Vec3& a, const Vec3& e, double length) {
+  for (double s = 0; s <= length + 1e-9; s += 0.25) out.push_back(a + s * e);
+}
+
+Pick pick_one(const std::vector<Vec3>& points, const raycast::Ray& ray) {
+  geom::Aabb box;
+  for (const Vec3& p : points) box.extend(p);
+  const cloud::PointProbe probe(points);
+  const std::vector<raycast::Ray> rays{ray};
+  return pick_on_points(probe, box, rays).front();
+}
+
+// A fillet corner (floor z = 0 for y ≥ 0, wall y = 0 for z ≥ 0) scanned with stripes nearly along
+// the seam: lines along x at y = 4, 24, 44 on the floor and z = 4, 24, 44 on the wall. The two
+// lines nearest the corner lie in one plane across it (normal (0, 1, 1)/√2), which is all a
+// cylinder of up to 12 mm about the ray holds; from 24 mm on, both faces are fitted and meet at
+// the corner line. By hand: the ray from (0, 30, 30) along (0, −1, −1) meets it at the origin
+// (the plane across the corner would give (0, 2, 2), 2.8 mm before it).
+TEST(PickOnPoints, ACornerFoundAtAWiderRadiusWinsOverAPlaneAcrossIt) {
+  std::vector<Vec3> pts;
+  for (const double o : {4.0, 24.0, 44.0}) {
+    line(pts, Vec3(-60, o, 0), Vec3::UnitX(), 120);
+    line(pts, Vec3(-60, 0, o), Vec3::UnitX(), 120);
+  }
+  const Pick p = pick_one(pts, {Vec3(0, 30, 30), Vec3(0, -1, -1).normalized()});
+  ASSERT_TRUE(p.hit);
+  EXPECT_LT((p.p2 - Vec3::Zero()).norm(), 0.05) << p.p2.transpose();
+}
+
+// A flat face between stripes (lines along x at y = 0, ±20, ±40 on z = 0): the ray down through
+// (5, 10) meets no point within 10 mm; the cylinders of 12, 24 and 48 mm agree on the plane.
+TEST(PickOnPoints, AFaceBetweenStripesIsCrossedWhereTheRadiiAgree) {
+  std::vector<Vec3> pts;
+  for (const double y : {-40.0, -20.0, 0.0, 20.0, 40.0}) line(pts, Vec3(-60, y, 0), Vec3::UnitX(), 120);
+  const Pick p = pick_one(pts, {Vec3(5, 10, 50), -Vec3::UnitZ()});
+  ASSERT_TRUE(p.hit);
+  EXPECT_LT((p.p2 - Vec3(5, 10, 0)).norm(), 0.01) << p.p2.transpose();
+}
+
+}  // namespace
+}  // namespace seampath::cad
