@@ -35,9 +35,11 @@ struct LineProbeOptions {
   double kink_deg = 20;            // two planes whose normals differ this much form a corner
   double seam_capture_mm = 2.5;    // a corner line this close to the line is the point's seam
   double min_cosine = 0.2;         // a plane within ~78° of the line is too grazing to cross
-  // Where the cylinder's next radius finds another surface than the first: the hit nearer the
-  // line's point (a registered weld point, whose place the CAD gives); false for a line with no
-  // such point (a pick's ray): a seam's point over a plane's crossing, else no hit (ambiguous).
+  // true (a registered weld point, whose place the CAD gives): the radius grows to the first hit,
+  // checked at the next; where the two disagree, the hit nearer the line's point. false (a pick's
+  // ray, no point of its own): every radius is tried; a seam's point found at any wins (the least
+  // noisy of those that agree), a plane's crossing only where two radii agree on it or it lies
+  // among the plane's points; otherwise no hit (ambiguous).
   bool prefer_near_point = true;
 };
 
@@ -57,7 +59,7 @@ struct LineProbe {
   std::size_t points = 0;           // scan points in that cylinder
   int planes = 0;                   // planes fitted there
   std::string miss;                 // why nothing was found (empty on a hit)
-  bool ambiguous = false;           // missed because two radii found different surfaces
+  bool ambiguous = false;           // missed: the radii disagree, or one alone crossed a plane away from its points
 };
 
 // The corner line of two planes nA·x = dA and nB·x = dB (unit normals): its point nearest to the
