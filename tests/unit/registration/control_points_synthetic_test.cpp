@@ -115,6 +115,39 @@ TEST(OffsetPlaneDense, DeviationIsTheOffsetAlongUThroughSurfels) {
   }
 }
 
+// A butt joint's plates scanned with a 2 mm gap (y from −0.5 to 1.5) where the CAD has 1 mm
+// (−0.5 to 0.5): stripes across the seam (x = −40 … 40 every 20 mm, a point every 0.25 mm along
+// y), both plates' tops at z = 0, the seam along x. Control points 0.25 mm from the first plate's
+// edge are on its points; where the CAD puts them 0.25 mm short of the second plate's CAD edge,
+// which the real plate does not reach, they lie in the gap, by hand 0.75 mm past the first
+// plate's last points (and 1.25 mm short of the second's): missed, not placed on the plane the
+// two tops span.
+TEST(ControlPoints, ACrossingInAGapOfTheScanIsMissed) {
+  geom::PointCloud cloud;
+  for (double x = -40; x <= 40; x += 20)
+    for (double y = -30; y <= 30 + 1e-9; y += 0.25) {
+      if (y > -0.5 + 1e-9 && y < 1.5 - 1e-9) continue;
+      cloud.points.emplace_back(x, y, 0), cloud.normals.emplace_back(0, 0, 1);
+    }
+  const auto surface = ScanSurface::from_cloud(cloud);
+  ASSERT_TRUE(surface);
+  for (const double y : {-0.75, 0.25}) {
+    const auto cps = frames({{Vec3(-10, y, 0), Vec3(0, 0, -1)}, {Vec3(10, y, 0), Vec3(0, 0, -1)}}, 30);
+    const auto moved = translate_control_points(cps, Eigen::Isometry3d::Identity(), *surface);
+    ASSERT_TRUE(moved) << moved.error().message;
+    for (const TranslatedControlPoint& c : *moved) {
+      SCOPED_TRACE(y);
+      if (y < 0) {
+        ASSERT_FALSE(c.missed) << c.miss_reason;
+        EXPECT_LT((c.translated - c.registered).norm(), 0.01);
+      } else {
+        ASSERT_TRUE(c.missed);
+        EXPECT_NE(c.miss_reason.find("0.75 mm past its points across the seam"), std::string::npos) << c.miss_reason;
+      }
+    }
+  }
+}
+
 // Tilt the web plate (box 2: vertices 8–15) by `deg` about its bottom edge on the −y side.
 geom::TriangleMesh tilted_web(double deg) {
   geom::TriangleMesh m = test::plate_part();

@@ -170,6 +170,25 @@ TEST(ViewSweep, AShiftedPlateIsFlaggedByTheBlocksFace) {
   }
 }
 
+// A butt joint whose second plate is shifted 1 mm away (the gap 2 mm where the CAD has 1): the
+// pose follows that plate's far edge, and the control points, 0.25 mm from the first plate's
+// edge on the CAD, land in the real gap, 0.6–0.75 mm past the first plate's last points. They
+// are missed with that reason: not welded 1 mm off.
+TEST(ViewSweep, AButtJointsShiftedPlateLeavesItsPointsInTheGap) {
+  std::uint64_t seed = 320;
+  for (const sweep::ScanView v : {sweep::ScanView{45, 0, 90}, sweep::ScanView{65, -30, 90}}) {
+    sweep::SweepCase c = make(JointType::butt, false, v, 2, seed++);
+    c.joint.shift_mm = 1;
+    const sweep::CaseOutcome o = sweep::run_case(c);
+    print(c, o);
+    SCOPED_TRACE(label(c) + ", shifted 1 mm");
+    EXPECT_EQ(o.verdict, "flagged");
+    EXPECT_TRUE(std::all_of(o.points.begin(), o.points.end(), [](const sweep::PointOutcome& p) {
+      return p.missed && p.reason.find("past its points across the seam") != std::string::npos;
+    }));
+  }
+}
+
 // Seen from behind the web, the seam is hidden: every point missed, and the reason says why.
 TEST(ViewSweep, AHiddenSeamIsMissedWithItsReason) {
   const sweep::SweepCase c = make(JointType::tee, false, {45, 180, 90}, 2, 7);

@@ -2,6 +2,8 @@
 #include "seampath/registration/control_points.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <string>
 
 #include "seampath/geometry/types.hpp"
@@ -10,6 +12,38 @@
 namespace seampath::registration {
 namespace {
 constexpr double kPlaneAgreesMm = 0.3;  // a plane's crossing this near the CAD's corner on the scan is that corner's
+constexpr double kPastPointsMm = 0.5;   // a plane's crossing this far past its points across the seam is not on it
+constexpr double kAlongWindowMm = 40;   // the plane's points counted within this along the seam (stripes 15° to a
+                                        // seam cross it every ~77 mm: one of them within ±40 mm)
+constexpr double kAcrossWindowMm = 10;
+constexpr double kPlaneBandMm = 0.5;  // clear of a stripe dipping into a gap (its wall), 1.25σ at image noise σ 8
+
+// How far a plane's crossing x lies past the scan's points on that plane, across the seam
+// (tangent t): the depth of x in the empty interval of the points' across coordinates around it
+// (0 where points surround it or none are near). Stripes sample a face densely across a seam
+// whatever their angle (a point every ~0.25 mm along each), so an empty interval there is a gap
+// or an edge of the real part: a butt joint's gap where the plates are not where the CAD has them.
+// A tangent k° off the seam smears the interval by up to 40·tan k mm: a gap then goes unseen;
+// points cannot be smeared into an empty interval that is not there.
+double past_points_mm(const ScanSurface& scan, const geom::Vec3& x, const geom::Vec3& n, const geom::Vec3& tangent) {
+  if (!(n.norm() > 0.5)) return 0;
+  const geom::Vec3 nn = n.normalized();
+  geom::Vec3 t = tangent - tangent.dot(nn) * nn;
+  if (!(t.norm() > 1e-9)) return 0;
+  t.normalize();
+  const geom::Vec3 a = nn.cross(t);
+  double below = -std::numeric_limits<double>::infinity(), above = std::numeric_limits<double>::infinity();
+  for (const geom::Vec3& q : scan.points_within(x, std::hypot(kAlongWindowMm, kAcrossWindowMm))) {
+    const geom::Vec3 r = q - x;
+    if (std::abs(r.dot(nn)) > kPlaneBandMm || std::abs(r.dot(t)) > kAlongWindowMm) continue;
+    const double s = r.dot(a);
+    if (std::abs(s) > kAcrossWindowMm) continue;
+    if (s <= 0) below = std::max(below, s);
+    if (s >= 0) above = std::min(above, s);
+  }
+  if (!std::isfinite(below) && !std::isfinite(above)) return 0;
+  return std::min(-below, above);
+}
 }  // namespace
 
 tl::expected<std::vector<TranslatedControlPoint>, Error> translate_control_points(
@@ -57,6 +91,16 @@ tl::expected<std::vector<TranslatedControlPoint>, Error> translate_control_point
           const geom::Vec3 apart = on_faces.point - hit.point;
           hit.covariance += apart * apart.transpose();
         }
+      }
+    }
+    if (hit.hit && !hit.seam && !t.on_model_faces) {
+      const double past = past_points_mm(scan, hit.point, hit.normal, T.linear() * cp.q);
+      if (past > kPastPointsMm) {
+        char why[200];
+        std::snprintf(why, sizeof why,
+                      "the line crosses the scanned face %.2f mm past its points across the seam: no edge of the face "
+                      "is measured there (a gap or an edge where the CAD has none, or a shadow)", past);
+        hit.hit = false, hit.miss = why;
       }
     }
     t.missed = !hit.hit;

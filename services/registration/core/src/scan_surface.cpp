@@ -269,6 +269,14 @@ ScanSurface::Impl::Plane ScanSurface::Impl::compute_plane(std::size_t i, std::ui
   return pl;
 }
 
+std::vector<geom::Vec3> ScanSurface::points_within(const geom::Vec3& p, double radius_mm) const {
+  std::vector<std::pair<std::size_t, float>> found;
+  if (p.allFinite() && radius_mm > 0 && std::isfinite(radius_mm)) impl_->within(p, radius_mm, found);
+  std::vector<geom::Vec3> out;
+  out.reserve(found.size());
+  for (const auto& f : found) out.push_back(impl_->cloud.points[f.first]);
+  return out;
+}
 const geom::PointCloud& ScanSurface::cloud() const { return impl_->input.points.empty() ? impl_->cloud : impl_->input; }
 std::size_t ScanSurface::surfel_count() const { return impl_->input.points.empty() ? 0 : impl_->cloud.points.size(); }
 double ScanSurface::surfel_mm() const { return impl_->surfel_mm; }

@@ -122,6 +122,9 @@ class ScanSurface {
   [[nodiscard]] double median_offset(const geom::Vec3& p, const geom::Vec3& n, std::size_t k, double radius_mm,
                                      const std::function<bool(std::size_t)>& keep = {}) const;
 
+  // The points in use (the scan's, or its surfels' centres) within radius_mm of p, in no order.
+  [[nodiscard]] std::vector<geom::Vec3> points_within(const geom::Vec3& p, double radius_mm) const;
+
   [[nodiscard]] const geom::PointCloud& cloud() const;   // scan points (mesh vertices) as given, mm
   [[nodiscard]] std::size_t surfel_count() const;        // 0: the points are used as they are
   [[nodiscard]] double surfel_mm() const;                // the voxel edge in use (0: no surfels)
