@@ -468,11 +468,12 @@ LineProbe probe_line_growing(std::span<const Vec3> points, std::span<const Vec3>
     // No point of its own to prefer (a pick's ray): every radius is tried. A seam's point found at
     // any of them is a feature of the part (two fitted planes whose corner line passes within
     // seam_capture_mm of the line, which unrelated surfaces rarely do): the narrowest cylinder's,
-    // the least disturbed by other features, or a wider one's that agrees and is less noisy. Without one, the planes' crossings must agree: a
-    // narrow cylinder's few stripes can fit a plane across a corner (two stripes along the seam,
-    // one on each face, whose grid normals follow them), a wide one can reach a plate's top
-    // beyond its edge. Where they disagree, or one radius alone finds the plane and the line
-    // crosses it away from its points, nothing is taken.
+    // the least disturbed by other features, or a wider one's that agrees and is less noisy.
+    // Without one, the planes' crossings must agree: a narrow cylinder's few stripes can fit a
+    // plane across a corner (two stripes along the seam, one on each face, whose grid normals
+    // follow them), a wide one can reach a plate's top beyond its edge. Where they disagree, or
+    // one radius alone finds the plane and the line crosses it away from its points, nothing is
+    // taken.
     std::vector<LineProbe> hits;
     std::optional<LineProbe> seam;
     for (double r = o.radius_mm;; r *= 2) {

@@ -148,6 +148,24 @@ TEST(ControlPoints, ACrossingInAGapOfTheScanIsMissed) {
   }
 }
 
+// A face scanned in rows along the seam (a LiDAR's lines, 2 mm apart at y = −30, −28, …, 30):
+// a control point between two rows lies 1 mm from the nearest across the seam, as every point
+// between rows does; that interval does not stand out, and the point is measured on the plane.
+TEST(ControlPoints, ACrossingBetweenRowsAlongTheSeamIsMeasured) {
+  geom::PointCloud cloud;
+  for (double y = -30; y <= 30 + 1e-9; y += 2)
+    for (double x = -60; x <= 60 + 1e-9; x += 0.5) cloud.points.emplace_back(x, y, 0), cloud.normals.emplace_back(0, 0, 1);
+  const auto surface = ScanSurface::from_cloud(cloud);
+  ASSERT_TRUE(surface);
+  const auto cps = frames({{Vec3(-10, 1, 0), Vec3(0, 0, -1)}, {Vec3(10, 1, 0), Vec3(0, 0, -1)}}, 30);
+  const auto moved = translate_control_points(cps, Eigen::Isometry3d::Identity(), *surface);
+  ASSERT_TRUE(moved) << moved.error().message;
+  for (const TranslatedControlPoint& c : *moved) {
+    ASSERT_FALSE(c.missed) << c.miss_reason;
+    EXPECT_LT((c.translated - c.registered).norm(), 0.01);
+  }
+}
+
 // Tilt the web plate (box 2: vertices 8–15) by `deg` about its bottom edge on the −y side.
 geom::TriangleMesh tilted_web(double deg) {
   geom::TriangleMesh m = test::plate_part();

@@ -1,9 +1,10 @@
 // Paper §6: control points moved along their registered approach vectors onto the scan.
 #include "seampath/registration/control_points.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
+#include <vector>
 #include <string>
 
 #include "seampath/geometry/types.hpp"
@@ -19,11 +20,13 @@ constexpr double kAcrossWindowMm = 10;
 constexpr double kPlaneBandMm = 0.5;  // clear of a stripe dipping into a gap (its wall), 1.25σ at image noise σ 8
 
 // How far a plane's crossing x lies past the scan's points on that plane, across the seam
-// (tangent t): the depth of x in the empty interval of the points' across coordinates around it
-// (0 where points surround it or none are near). Stripes sample a face densely across a seam
-// whatever their angle (a point every ~0.25 mm along each), so an empty interval there is a gap
-// or an edge of the real part: a butt joint's gap where the plates are not where the CAD has them.
-// A tangent k° off the seam smears the interval by up to 40·tan k mm: a gap then goes unseen;
+// (tangent t): the depth of x in the empty interval of the points' across coordinates around it,
+// where that interval stands out (more than twice as wide as any other in the window); 0 where
+// points surround x, none are near, or the points come in rows with gaps alike (a LiDAR's lines
+// along the seam, surfels' grid). Stripes sample a face densely across a seam whatever their
+// angle (a point every ~0.25 mm along each), so an interval that stands out is a gap or an edge
+// of the real part: a butt joint's gap where the plates are not where the CAD has them. A
+// tangent k° off the seam smears the interval by up to 40·tan k mm: a gap then goes unseen;
 // points cannot be smeared into an empty interval that is not there.
 double past_points_mm(const ScanSurface& scan, const geom::Vec3& x, const geom::Vec3& n, const geom::Vec3& tangent) {
   if (!(n.norm() > 0.5)) return 0;
@@ -32,17 +35,22 @@ double past_points_mm(const ScanSurface& scan, const geom::Vec3& x, const geom::
   if (!(t.norm() > 1e-9)) return 0;
   t.normalize();
   const geom::Vec3 a = nn.cross(t);
-  double below = -std::numeric_limits<double>::infinity(), above = std::numeric_limits<double>::infinity();
+  std::vector<double> across;
   for (const geom::Vec3& q : scan.points_within(x, std::hypot(kAlongWindowMm, kAcrossWindowMm))) {
     const geom::Vec3 r = q - x;
     if (std::abs(r.dot(nn)) > kPlaneBandMm || std::abs(r.dot(t)) > kAlongWindowMm) continue;
-    const double s = r.dot(a);
-    if (std::abs(s) > kAcrossWindowMm) continue;
-    if (s <= 0) below = std::max(below, s);
-    if (s >= 0) above = std::min(above, s);
+    if (const double s = r.dot(a); std::abs(s) <= kAcrossWindowMm) across.push_back(s);
   }
-  if (!std::isfinite(below) && !std::isfinite(above)) return 0;
-  return std::min(-below, above);
+  if (across.empty()) return 0;
+  std::sort(across.begin(), across.end());
+  const auto above = std::lower_bound(across.begin(), across.end(), 0.0);
+  const double hi = above == across.end() ? kAcrossWindowMm : *above;
+  const double lo = above == across.begin() ? -kAcrossWindowMm : *(above - 1);
+  double other = 0;  // the widest other empty interval
+  for (std::size_t k = 1; k < across.size(); ++k)
+    if (across[k - 1] >= hi || across[k] <= lo) other = std::max(other, across[k] - across[k - 1]);
+  if (!(hi - lo > 2 * other)) return 0;
+  return std::min(-lo, hi);
 }
 }  // namespace
 
