@@ -17,6 +17,7 @@ constexpr double kPastPointsMm = 0.5;   // a plane's crossing this far past its 
 constexpr double kAlongWindowMm = 40;   // the plane's points counted within this along the seam (stripes 15° to a
                                         // seam cross it every ~77 mm: one of them within ±40 mm)
 constexpr double kAcrossWindowMm = 10;
+constexpr std::size_t kMaxWindowPoints = 20000;  // the work per control point, bounded
 constexpr double kPlaneBandMm = 0.5;  // clear of a stripe dipping into a gap (its wall), 1.25σ at image noise σ 8
 
 // How far a plane's crossing x lies past the scan's points on that plane, across the seam
@@ -36,8 +37,12 @@ double past_points_mm(const ScanSurface& scan, const geom::Vec3& x, const geom::
   t.normalize();
   const geom::Vec3 a = nn.cross(t);
   std::vector<double> across;
-  for (const geom::Vec3& q : scan.points_within(x, std::hypot(kAlongWindowMm, kAcrossWindowMm))) {
-    const geom::Vec3 r = q - x;
+  const std::vector<geom::Vec3> near = scan.points_within(x, std::hypot(kAlongWindowMm, kAcrossWindowMm));
+  // A dense scan's window is thinned evenly (the tree's order is spatial, not along any line):
+  // 20,000 points leave its across coordinates far denser than the 0.5 mm asked.
+  const std::size_t stride = std::max<std::size_t>(1, (near.size() + kMaxWindowPoints - 1) / kMaxWindowPoints);
+  for (std::size_t i = 0; i < near.size(); i += stride) {
+    const geom::Vec3 r = near[i] - x;
     if (std::abs(r.dot(nn)) > kPlaneBandMm || std::abs(r.dot(t)) > kAlongWindowMm) continue;
     if (const double s = r.dot(a); std::abs(s) <= kAcrossWindowMm) across.push_back(s);
   }
