@@ -443,6 +443,72 @@ LineProbe PointProbe::probe_ray(const Vec3& o, const Vec3& d, double t0, double 
   return last;
 }
 
+namespace {
+
+// No hit: the radii said different things, or one alone crossed a plane away from its points.
+LineProbe ambiguous_miss(std::string why, const LineProbe& at) {
+  LineProbe none;
+  none.miss = std::move(why);
+  none.ambiguous = true, none.points = at.points, none.radius_mm = at.radius_mm;
+  return none;
+}
+
+bool probes_agree(const LineProbe& a, const LineProbe& b) {
+  return (a.point - b.point).norm() <= std::max(kConfirmMm, 3 * std::sqrt(a.covariance.trace() + b.covariance.trace()));
+}
+
+// LineProbeOptions::prefer_near_point false (a pick's ray, no point of its own to prefer): every
+// radius is tried. A seam's point found at any of them is a feature of the part (two fitted
+// planes whose corner line passes within seam_capture_mm of the line, which unrelated surfaces
+// rarely do): the narrowest cylinder's, the least disturbed by other features, or a wider one's
+// that agrees (within kConfirmMm, or 3σ of the two fits' noise) and is less noisy. Without one,
+// the planes' crossings must agree: a narrow cylinder's few stripes can fit a plane across a
+// corner (two stripes along the seam, one on each face, whose grid normals follow them), a wide
+// one can reach a plate's top beyond its edge. Where they disagree, or one radius alone finds
+// the plane and the line crosses it away from its points, nothing is taken. `miss`: what to
+// return where no radius hits.
+template <class AtRadius>
+LineProbe probe_every_radius(const AtRadius& at_radius, LineProbe miss, const LineProbeOptions& o) {
+  std::vector<LineProbe> hits;
+  std::optional<LineProbe> seam;
+  for (double r = o.radius_mm;; r *= 2) {
+    r = std::min(r, o.max_radius_mm);
+    LineProbe h = at_radius(r);
+    if (h.hit && h.seam) {
+      if (seam && !probes_agree(h, *seam)) break;
+      if (!seam || h.covariance.trace() < seam->covariance.trace()) seam = std::move(h);
+    } else if (seam) {
+      break;
+    } else if (h.hit) {
+      hits.push_back(std::move(h));
+    } else if (hits.empty()) {
+      miss = std::move(h);
+    }
+    if (r >= o.max_radius_mm) break;
+  }
+  if (seam) return *seam;
+  if (hits.empty()) return miss;
+  const LineProbe& first = hits.front();
+  if (hits.size() == 1 && first.support_mm > kEdgeSlackMm)
+    return ambiguous_miss("the scan's points around the line fit a surface at one radius only (" +
+                              std::to_string(static_cast<int>(first.radius_mm)) + " mm), crossed " +
+                              std::to_string(static_cast<int>(std::round(first.support_mm))) + " mm from its points",
+                          first);
+  const LineProbe* best = &first;
+  for (const LineProbe& h : hits) {
+    if ((h.point - first.point).norm() > kConfirmMm)
+      return ambiguous_miss("the scan's points around the line fit surfaces " +
+                                std::to_string(static_cast<int>(std::round((h.point - first.point).norm()))) +
+                                " mm apart at radii " + std::to_string(static_cast<int>(first.radius_mm)) + " and " +
+                                std::to_string(static_cast<int>(h.radius_mm)) + " mm",
+                            h);
+    if (h.covariance.trace() < best->covariance.trace()) best = &h;
+  }
+  return *best;
+}
+
+}  // namespace
+
 LineProbe probe_line_growing(std::span<const Vec3> points, std::span<const Vec3> normals, const PointsNear& near,
                              const Vec3& p, const Vec3& d, double search_mm, const LineProbeOptions& o) {
   LineProbe last;
@@ -464,66 +530,7 @@ LineProbe probe_line_growing(std::span<const Vec3> points, std::span<const Vec3>
     }
     return probe_line(q, n, p, d, search_mm, r, o);
   };
-  if (!o.prefer_near_point) {
-    // No point of its own to prefer (a pick's ray): every radius is tried. A seam's point found at
-    // any of them is a feature of the part (two fitted planes whose corner line passes within
-    // seam_capture_mm of the line, which unrelated surfaces rarely do): the narrowest cylinder's,
-    // the least disturbed by other features, or a wider one's that agrees and is less noisy.
-    // Without one, the planes' crossings must agree: a narrow cylinder's few stripes can fit a
-    // plane across a corner (two stripes along the seam, one on each face, whose grid normals
-    // follow them), a wide one can reach a plate's top beyond its edge. Where they disagree, or
-    // one radius alone finds the plane and the line crosses it away from its points, nothing is
-    // taken.
-    std::vector<LineProbe> hits;
-    std::optional<LineProbe> seam;
-    for (double r = o.radius_mm;; r *= 2) {
-      r = std::min(r, o.max_radius_mm);
-      LineProbe h = at_radius(r);
-      if (h.hit && h.seam) {
-        // Wider cylinders hold more of the same two faces: the least noisy seam that agrees.
-        // Agreeing: within kConfirmMm, or 3σ of the two fits' noise.
-        const auto agrees = [&] {
-          const double apart = (h.point - seam->point).norm();
-          return apart <= std::max(kConfirmMm, 3 * std::sqrt(h.covariance.trace() + seam->covariance.trace()));
-        };
-        if (!seam) seam = std::move(h);
-        else if (agrees() && h.covariance.trace() < seam->covariance.trace()) seam = std::move(h);
-        else if (!agrees()) break;
-      } else if (seam) {
-        break;
-      } else if (h.hit) {
-        hits.push_back(std::move(h));
-      } else if (hits.empty()) {
-        last = std::move(h);
-      }
-      if (r >= o.max_radius_mm) break;
-    }
-    if (seam) return *seam;
-    if (hits.empty()) return last;
-    // One radius alone, and the crossing not among its plane's points: unconfirmed.
-    if (hits.size() == 1 && hits.front().support_mm > kEdgeSlackMm) {
-      LineProbe none;
-      none.miss = "the scan's points around the line fit a surface at one radius only (" +
-                  std::to_string(static_cast<int>(hits.front().radius_mm)) + " mm), crossed " +
-                  std::to_string(static_cast<int>(std::round(hits.front().support_mm))) + " mm from its points";
-      none.ambiguous = true, none.points = hits.front().points, none.radius_mm = hits.front().radius_mm;
-      return none;
-    }
-    const LineProbe* best = &hits.front();
-    for (const LineProbe& h : hits) {
-      if ((h.point - hits.front().point).norm() > kConfirmMm) {
-        LineProbe none;
-        none.miss = "the scan's points around the line fit surfaces " +
-                    std::to_string(static_cast<int>(std::round((h.point - hits.front().point).norm()))) +
-                    " mm apart at radii " + std::to_string(static_cast<int>(hits.front().radius_mm)) + " and " +
-                    std::to_string(static_cast<int>(h.radius_mm)) + " mm";
-        none.ambiguous = true, none.points = h.points, none.radius_mm = h.radius_mm;
-        return none;
-      }
-      if (h.covariance.trace() < best->covariance.trace()) best = &h;
-    }
-    return *best;
-  }
+  if (!o.prefer_near_point) return probe_every_radius(at_radius, last, o);
   for (double r = o.radius_mm; r <= o.max_radius_mm * (1 + 1e-9); r *= 2) {
     last = at_radius(r);
     if (last.hit) {

@@ -44,10 +44,9 @@ const char* joint_text(const workpiece::JointOptions& j) {
 // seen: the control points the truth sees, of all; "!" where a point seen was missed or one
 // unseen was measured.
 void row(const sweep::SweepCase& c, const sweep::CaseOutcome& o, const char* what) {
-  const bool mismatch = std::any_of(o.points.begin(), o.points.end(), [](const auto& p) { return p.missed == p.seen; });
   std::printf("| %s | %s | %s | %.0f | %.1f° %.1f mm | %zu/%zu%s | %.2f | %.3f | %.3f%s | %s | %.3f | %.3f | %.0f |\n", what,
               joint_text(c.joint), view_text(c.views).c_str(), c.noise_sigma, c.offset_deg, c.offset_mm, o.seen(),
-              o.points.size(), mismatch ? "!" : "", o.coverage(), o.max_across_mm(),
+              o.points.size(), o.seen_mismatch() ? "!" : "", o.coverage(), o.max_across_mm(),
               o.max_along_mm(), o.along_constrained ? "" : " (u)", o.verdict.c_str(), o.global_rmse_mm, o.local_rmse_mm,
               o.job_ms);
 }

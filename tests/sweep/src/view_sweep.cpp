@@ -60,9 +60,11 @@ double CaseOutcome::max_across_mm() const {
 std::size_t CaseOutcome::seen() const {
   return static_cast<std::size_t>(std::count_if(points.begin(), points.end(), [](const PointOutcome& p) { return p.seen; }));
 }
+bool CaseOutcome::seen_mismatch() const {
+  return std::any_of(points.begin(), points.end(), [](const PointOutcome& p) { return p.missed == p.seen; });
+}
 bool CaseOutcome::measured_where_seen(double across_mm, double along_mm) const {
-  return !points.empty() && std::all_of(points.begin(), points.end(), [&](const PointOutcome& p) {
-    if (p.missed != !p.seen) return false;
+  return !points.empty() && !seen_mismatch() && std::all_of(points.begin(), points.end(), [&](const PointOutcome& p) {
     return p.missed || (p.across_mm <= across_mm && (!along_constrained || std::abs(p.along_mm) <= along_mm));
   });
 }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <utility>
 
 #include "seampath/sweep/view_sweep.hpp"
 
@@ -156,13 +157,20 @@ TEST(ViewSweep, TiltedPlatesAreFlaggedInEveryView) {
 // offsets agree to 0.04 mm) lies 1 mm off where the pose follows the shifted plate's large
 // outer face. Without the block nothing seen tells a shifted plate from a shifted part (the
 // points then go to the real corner, docs/view-sweep.md).
+// The joint with its second plate shifted 1 mm across the seam, from one view: run and printed.
+std::pair<sweep::SweepCase, sweep::CaseOutcome> run_shifted(JointType type, bool block, sweep::ScanView view,
+                                                            std::uint64_t seed) {
+  sweep::SweepCase c = make(type, block, view, 2, seed);
+  c.joint.shift_mm = 1;
+  sweep::CaseOutcome o = sweep::run_case(c);
+  print(c, o);
+  return {c, std::move(o)};
+}
+
 TEST(ViewSweep, AShiftedPlateIsFlaggedByTheBlocksFace) {
   std::uint64_t seed = 300;
   for (const sweep::ScanView v : {sweep::ScanView{45, 0, 90}, sweep::ScanView{65, 30, 45}, sweep::ScanView{65, -30, 90}}) {
-    sweep::SweepCase c = make(JointType::outside_corner, true, v, 2, seed++);
-    c.joint.shift_mm = 1;
-    const sweep::CaseOutcome o = sweep::run_case(c);
-    print(c, o);
+    const auto [c, o] = run_shifted(JointType::outside_corner, true, v, seed++);
     SCOPED_TRACE(label(c) + ", shifted 1 mm");
     EXPECT_EQ(o.verdict, "flagged");
     EXPECT_TRUE(std::any_of(o.reasons.begin(), o.reasons.end(),
@@ -177,10 +185,7 @@ TEST(ViewSweep, AShiftedPlateIsFlaggedByTheBlocksFace) {
 TEST(ViewSweep, AButtJointsShiftedPlateLeavesItsPointsInTheGap) {
   std::uint64_t seed = 320;
   for (const sweep::ScanView v : {sweep::ScanView{45, 0, 90}, sweep::ScanView{65, -30, 90}}) {
-    sweep::SweepCase c = make(JointType::butt, false, v, 2, seed++);
-    c.joint.shift_mm = 1;
-    const sweep::CaseOutcome o = sweep::run_case(c);
-    print(c, o);
+    const auto [c, o] = run_shifted(JointType::butt, false, v, seed++);
     SCOPED_TRACE(label(c) + ", shifted 1 mm");
     EXPECT_EQ(o.verdict, "flagged");
     EXPECT_TRUE(std::all_of(o.points.begin(), o.points.end(), [](const sweep::PointOutcome& p) {

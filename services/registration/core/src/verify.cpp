@@ -95,18 +95,17 @@ tl::expected<VerifyResult, Error> verify(const geom::PointCloud& cad_sample, con
                                                            ? ": the part keeps its nominal placement there"
                                                            : "")});
   }
-  if (registered && options.verdict.max_face_offset_mm > 0) {
+  if (const double tolerance = options.verdict.max_face_offset_mm; registered && tolerance > 0) {
     const std::size_t min_samples = std::max<std::size_t>(kMinFaceSamples, out.residuals.used / 50);
     for (const detail::FaceOffset& f : detail::face_offsets(cad_sample, out.residuals.offset_mm, kMinSmallFaceSamples)) {
       // A small face (a block's side, a plate's edge) counts where its points agree: their
       // scatter within the tolerance and their median known to a tenth of it (the median's
       // standard error, 1.2533·σ/√n).
-      const double tolerance = options.verdict.max_face_offset_mm;
       const bool well_measured =
           f.spread_mm <= tolerance &&
           kMedianStandardError * f.spread_mm / std::sqrt(static_cast<double>(f.samples)) <= 0.1 * tolerance;
       if (f.samples < min_samples && !well_measured) continue;
-      if (!(std::abs(f.offset_mm) > options.verdict.max_face_offset_mm)) continue;
+      if (!(std::abs(f.offset_mm) > tolerance)) continue;
       const geom::Vec3 n = out.icp.T_scan_cad.linear() * f.normal, c = out.icp.T_scan_cad * f.centre;
       // A face that faces along a direction the scan does not fix (a block's end face, seen by a
       // handful of the pose's pairs, along a seam) is off by where the pose rests along it: that
@@ -119,9 +118,9 @@ tl::expected<VerifyResult, Error> verify(const geom::PointCloud& cad_sample, con
                     "the CAD's face with normal [%.3f, %.3f, %.3f] about [%.1f, %.1f, %.1f] (%zu samples) lies %.3f mm %s the "
                     "scan, more than %.3f mm, where the pose fits the rest: the part is not the CAD's shape there",
                     n.x(), n.y(), n.z(), c.x(), c.y(), c.z(), f.samples, std::abs(f.offset_mm),
-                    f.offset_mm > 0 ? "inside" : "outside", options.verdict.max_face_offset_mm);
+                    f.offset_mm > 0 ? "inside" : "outside", tolerance);
       out.verdict.reasons.push_back({ReasonCode::face_offset, std::nullopt, std::abs(f.offset_mm),
-                                     options.verdict.max_face_offset_mm, buf});
+                                     tolerance, buf});
       out.verdict.verdict = Verdict::flagged;
     }
   }

@@ -63,6 +63,8 @@ struct CaseOutcome {
   [[nodiscard]] double max_across_mm() const;
   [[nodiscard]] double max_along_mm() const;
   [[nodiscard]] std::size_t seen() const;   // control points the truth says are seen
+  // A point seen was missed, or one unseen was measured.
+  [[nodiscard]] bool seen_mismatch() const;
   // Every point seen is measured and every point unseen is missed (never a guess), the points
   // measured within across_mm (and along_mm, where the case constrains that direction).
   [[nodiscard]] bool measured_where_seen(double across_mm, double along_mm) const;
