@@ -79,7 +79,8 @@ int one_case(char** a, int n) {
   else if (n > 9) (std::strcmp(a[9], "shift") == 0 ? c.joint.shift_mm : c.joint.tilt_deg) = std::strcmp(a[9], "shift") == 0 ? 1 : 2;
   const auto o = sweep::run_case(c);
   row(c, o, "case");
-  std::printf("decoded %zu points; pose error %.4f° %.4f mm; ICP %d iterations, %s; %s\n", o.decoded_points, o.pose_error_deg,
+  std::printf("decoded %zu points (%zu with the wrong stripe index, %d links dropped); pose error %.4f° %.4f mm; ICP %d "
+              "iterations, %s; %s\n", o.decoded_points, o.misindexed_points, o.links_dropped, o.pose_error_deg,
               o.pose_error_mm, o.icp_iterations, o.icp_stop.c_str(), o.failure.c_str());
   std::printf("%s\n", o.residuals.c_str());
   for (std::size_t k = 0; k < o.points.size(); ++k)
@@ -102,6 +103,8 @@ int main(int argc, char** argv) {
   std::printf("| case | joint | views (elevation/azimuth/stripe °) | noise σ | off nominal | seen | coverage | across mm | along mm | verdict | global RMSE | local RMSE | job ms |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   Tally single, deformed, multi, online;
+  std::size_t decoded_points = 0, misindexed_points = 0;  // single views, against the simulator's stripe at each pixel
+  int links_dropped = 0;
   std::vector<double> z[2];  // measured points, single views, stripes across: across error / the method's 1σ, σ 2 and 8
   int index = 0, group = -1;
   for (JointType t : {JointType::tee, JointType::lap, JointType::outside_corner, JointType::butt}) {
@@ -125,6 +128,7 @@ int main(int argc, char** argv) {
           const auto o = sweep::run_case(c);
           row(c, o, "view");
           ++single.cases;
+          decoded_points += o.decoded_points, misindexed_points += o.misindexed_points, links_dropped += o.links_dropped;
           single.proceed += o.verdict == "proceed";
           // Every point seen measured within the bounds, every point unseen missed; proceed
           // where every point is seen.
@@ -180,6 +184,8 @@ int main(int argc, char** argv) {
               "where the truth sees them and missed where not, across ≤ 0.2 mm, along ≤ 0.5 mm where constrained, "
               "proceed where every point is seen)\n",
               single.cases, single.proceed, single.good);
+  std::printf("decoded points, single views: %zu, of them with the wrong stripe index %zu; links between stacked "
+              "stripes dropped as contradictions: %d\n", decoded_points, misindexed_points, links_dropped);
   for (int k = 0; k < 2; ++k) {
     std::sort(z[k].begin(), z[k].end());
     auto pct = [&](double q) {

@@ -153,6 +153,11 @@ CaseOutcome run_case(const SweepCase& sc) {
       decoded.emplace_back();
       continue;
     }
+    for (const auto& p : dec->points) {
+      const Vec3& truth_S = sim.point_S[sim.index(int(std::lround(p.row)), p.col)];
+      if (std::isfinite(truth_S.x()) && std::lround(scan::project(calib, truth_S).n) != p.stripe) ++out.misindexed_points;
+    }
+    out.links_dropped += dec->links_dropped;
     decoded.push_back(std::move(*dec));
   }
   // The truth's visibility of each target: ray casts on the real part at its true pose from each

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <map>
 #include <set>
 
 #include "seampath/scan/simulator.hpp"
@@ -194,6 +196,95 @@ TEST(StripeDecoder, TwoCandidatesResolvedByConnectivityOrRejected) {
   EXPECT_EQ(k_small.misindexed, 0);
   std::printf("two candidates: large plane %d points (%d stripes), patch %d points, %d segments rejected\n",
               k_big.points, dec_big.stripes_found, k_small.points, dec_small.segments_rejected);
+}
+
+// Stripes drawn straight from the model (DESIGN.md §4): stripe n of a surface at depth d lies
+// on the row v0 + Ds/(P·d) − W·n/(P·Dp); FWHM 4 px, 200 grey levels over an ambient of 10.
+struct DrawnStripe {
+  int n;
+  std::function<double(int)> depth_mm;  // of the surface, per column
+  int first_col, last_col;
+};
+GreyImage draw_stripes(const Calibration& c, const std::vector<DrawnStripe>& stripes) {
+  std::vector<double> light(std::size_t(c.width) * c.height, 10.0);
+  const double sigma = 4.0 / 2.354820045;
+  for (const DrawnStripe& s : stripes) {
+    for (int col = s.first_col; col <= s.last_col; ++col) {
+      const double row = c.v0 + c.Ds / (c.P * s.depth_mm(col)) - c.W * s.n / (c.P * c.Dp);
+      for (int r = std::max(0, int(row) - 8); r <= std::min(c.height - 1, int(row) + 8); ++r)
+        light[std::size_t(r) * c.width + col] += 200 * std::exp(-(r - row) * (r - row) / (2 * sigma * sigma));
+    }
+  }
+  std::vector<std::uint8_t> px(light.size());
+  for (std::size_t i = 0; i < px.size(); ++i) px[i] = std::uint8_t(std::lround(std::min(255.0, light[i])));
+  return GreyImage::from_u8(c.width, c.height, px);
+}
+
+// The issue trials' scanner: a pitch of 66.7 rows, and a depth range (505–700 mm) narrower than
+// one pitch, so every peak has at most one candidate index.
+Calibration trial_calibration() {
+  Calibration c;
+  c.Ds = 50, c.Dp = 600, c.W = 20, c.P = 1.0 / 2000;
+  c.v0 = 511.5, c.h0 = 639.5, c.width = 1280, c.height = 1024;
+  c.n_min = -8, c.n_max = 14, c.depth_range_mm = {505, 700};
+  return c;
+}
+
+TEST(StripeDecoder, AChanceLinkAcrossADepthJumpDoesNotRejectTheStripesItTouches) {
+  // A near surface (520 mm) shows stripes
+  // −1 … 10 on columns 100–1100; below its edge, a far patch (680 mm) shows stripes −3 and −4 on
+  // 41 columns. There stripe −3 lies 1.32 pitches below stripe −1, taken for its neighbour with
+  // the stacking tolerance at 0.35 (at the default 0.2 the same happens in real views: the
+  // sweep's tee from 45/+60, 2026-12-24, lost 80 % of its points so). The link says −3 = −1 − 1,
+  // which both stripes' own candidates contradict: the link must go, not the stripes.
+  const Calibration c = trial_calibration();
+  const auto at = [](double d) { return [d](int) { return d; }; };
+  std::vector<DrawnStripe> stripes;
+  for (int n = -1; n <= 10; ++n) stripes.push_back({n, at(520), 100, 1100});
+  stripes.push_back({-3, at(680), 600, 640});
+  stripes.push_back({-4, at(680), 600, 640});
+  DecodeOptions opt;
+  opt.neighbour_gap_tolerance = 0.35;
+  auto dec = decode(draw_stripes(c, stripes), c, opt);
+  ASSERT_TRUE(dec) << dec.error().message;
+  EXPECT_EQ(dec->links_dropped, 1);
+  std::map<int, int> per_stripe;
+  for (const auto& p : dec->points) {
+    ++per_stripe[p.stripe];
+    const double depth = c.Dp - p.p_S.x(), expected = p.stripe >= -1 ? 520 : 680;
+    EXPECT_NEAR(depth, expected, 0.05) << "stripe " << p.stripe << " col " << p.col;
+  }
+  ASSERT_EQ(per_stripe.size(), 14u);  // −4, −3 and −1 … 10: none rejected
+  for (int n = -1; n <= 10; ++n) EXPECT_GT(per_stripe[n], 950) << "stripe " << n;
+  EXPECT_GT(per_stripe[-3], 25);
+  EXPECT_GT(per_stripe[-4], 25);
+}
+
+TEST(StripeDecoder, AStripeRunningOutOfTheDepthRangeIsNotDecodedAsItsAlias) {
+  // A surface that comes nearer from 600 mm (column 100) to 460 mm (column 1100), 1/d linear in
+  // the column: past column 718 it is nearer than the range's 505 mm. Between 505 and 477 mm no
+  // index fits a peak; nearer than 477 mm the index one lower puts it inside the range, at
+  // 650–700 mm: an alias 200 mm behind the surface, as a view of a long part sees its near end.
+  // The stripe runs on through the stretch where nothing fits, so its pieces are one stripe: the
+  // far piece, with the fewer points, is rejected. Every point decoded must be where the
+  // surface is, and only where it is in range.
+  const Calibration c = trial_calibration();
+  const auto depth = [](int col) { return 1 / (1 / 600.0 + (1 / 460.0 - 1 / 600.0) * (col - 100) / 1000.0); };
+  std::vector<DrawnStripe> stripes;
+  for (int n = 0; n <= 6; ++n) stripes.push_back({n, depth, 100, 1100});
+  auto dec = decode(draw_stripes(c, stripes), c);
+  ASSERT_TRUE(dec) << dec.error().message;
+  int in_range_cols = 0;
+  for (int col = 100; col <= 1100; ++col) in_range_cols += depth(col) >= 505;
+  std::map<int, int> per_stripe;
+  for (const auto& p : dec->points) {
+    ++per_stripe[p.stripe];
+    EXPECT_NEAR(c.Dp - p.p_S.x(), depth(p.col), 0.05) << "stripe " << p.stripe << " col " << p.col;
+    EXPECT_GE(depth(p.col), 505 - 0.5) << "stripe " << p.stripe << " col " << p.col;
+  }
+  EXPECT_GE(dec->links_dropped, 1);
+  ASSERT_EQ(per_stripe.size(), 7u);
+  for (int n = 0; n <= 6; ++n) EXPECT_GT(per_stripe[n], in_range_cols - 20) << "stripe " << n;
 }
 
 TEST(StripeDecoder, DarkImageHasNoStripes) {

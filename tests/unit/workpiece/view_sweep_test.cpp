@@ -195,6 +195,32 @@ TEST(ViewSweep, AButtJointsShiftedPlateLeavesItsPointsInTheGap) {
 }
 
 // Seen from behind the web, the seam is hidden: every point missed, and the reason says why.
+// Two views where the stripe indexing failed until 2026-12-24 (decisions.md): a tee seen from
+// 45/+60 with stripes at 45°, where one chance link between two stripes across a depth jump
+// rejected 80 % of the points and every control point was missed; and a lap seen from 30/−60,
+// whose near end, nearer than the depth range, was decoded as its alias 200 mm behind it (281 of
+// 5,622 points). Each decoded point is checked against the stripe the simulator lit its pixel
+// with (the placements are the sweep's own: bench_view_sweep --case).
+TEST(ViewSweep, StripeIndicesHoldAtDepthJumpsAndPastTheDepthRange) {
+  sweep::SweepCase tee = make(JointType::tee, false, {45, 60, 45}, 2, 17);
+  tee.offset_deg = 0.5, tee.offset_mm = 1;
+  const sweep::CaseOutcome t = sweep::run_case(tee);
+  print(tee, t);
+  EXPECT_GT(t.decoded_points, 5000u);
+  EXPECT_EQ(t.misindexed_points, 0u);
+  EXPECT_EQ(t.coverage(), 1.0);
+  EXPECT_LE(t.max_across_mm(), 0.2);
+  EXPECT_EQ(t.verdict, "proceed");
+
+  sweep::SweepCase lap = make(JointType::lap, false, {30, -60, 90}, 2, 55);
+  lap.offset_deg = 2, lap.offset_mm = 5;
+  const sweep::CaseOutcome l = sweep::run_case(lap);
+  print(lap, l);
+  EXPECT_GT(l.decoded_points, 5000u);
+  EXPECT_EQ(l.misindexed_points, 0u);
+  EXPECT_GE(l.links_dropped, 1);  // the near end's stripe, rejected past the range's edge
+}
+
 TEST(ViewSweep, AHiddenSeamIsMissedWithItsReason) {
   const sweep::SweepCase c = make(JointType::tee, false, {45, 180, 90}, 2, 7);
   const sweep::CaseOutcome o = sweep::run_case(c);

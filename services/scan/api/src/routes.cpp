@@ -107,6 +107,7 @@ class ScanRoutes {
     nlohmann::json report = {{"stripes_found", decoded->stripes_found},
                              {"segments_rejected", decoded->segments_rejected},
                              {"centres_rejected", decoded->centres_rejected},
+                             {"links_dropped", decoded->links_dropped},
                              {"empty_columns", decoded->empty_columns},
                              {"mesh_triangles", mesh.triangles.size()},
                              {"timing_ms", {{"centres", decoded->ms_centres},

@@ -25,6 +25,9 @@ struct Segment {
   // Ends where the stripe goes on in another segment after a kink (a crease of the surface, such
   // as a weld joint), rather than ending at a shadow or occlusion edge: not trimmed.
   bool start_joined = false, end_joined = false;
+  // The segment this one goes on from where the stripe ran out of the working depth range (past
+  // any stretch where no index fits): the same stripe, so the same index (index_segments).
+  int continues = -1;
 };
 
 // candidate_indices(c, v) with its constants folded: the linker asks it for every centre.
@@ -123,14 +126,22 @@ std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration&
       }
       // A stripe that runs out of the working depth range (or across most of it) would leave its
       // segment no index at all: it goes on as a new segment, decoded where its own rows allow.
+      // A stretch where no index fits stays one segment (never indexed), so that the stripe's
+      // pieces on either side of it are known to be one stripe.
       const auto [cand_lo, cand_hi] = candidates.at(ce.row - c.v0);
+      int continues = -1;
       if (ce.seg >= 0) {
         const Segment& s = segs[std::size_t(ce.seg)];
-        if (std::max(s.lo, cand_lo) > std::min(s.hi, cand_hi)) ce.seg = -1, kink_from = -1;
+        const bool no_index_run = s.lo > s.hi && cand_lo > cand_hi;
+        if (!no_index_run && std::max(s.lo, cand_lo) > std::min(s.hi, cand_hi)) {
+          continues = s.lo <= s.hi ? ce.seg : s.continues;
+          ce.seg = -1, kink_from = -1;
+        }
       }
       if (ce.seg < 0) {
         ce.seg = static_cast<int>(segs.size());
         segs.push_back({0, c.n_min, c.n_max, 0, false, col, col});
+        segs.back().continues = continues;
         if (kink_from >= 0) segs.back().start_joined = true, segs[std::size_t(kink_from)].end_joined = true;
       }
       Segment& s = segs[ce.seg];
@@ -147,12 +158,16 @@ std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration&
 }
 
 // Within a column, stripe n + 1 lies one pitch above stripe n (on a smooth surface). Segment
-// pairs stacked like that in enough columns get the constraint n_upper = n_lower + 1; interval
-// propagation over these constraints resolves whole connected patches from the few segments
-// whose candidates are narrowed (by the depth range or the ends [n_min, n_max] of the pattern).
-// A component with a contradiction is rejected as a whole; what stays ambiguous is rejected.
-void index_segments(const detail::ColumnCentres& cc, std::vector<Segment>& segs, double pitch,
-                    const DecodeOptions& opt) {
+// pairs stacked like that in enough columns get the constraint n_upper = n_lower + 1. The
+// constraints are taken strongest first (most columns agreeing) into components whose members'
+// indices are fixed relative to each other (a union-find with offsets); each component keeps the
+// interval its members' candidates (the depth range, the pattern's ends [n_min, n_max]) leave for
+// it. A link that contradicts the links already taken, or that would leave its two components no
+// common index, is dropped rather than taken: such a link is a coincidence (two stripes one pitch
+// apart across a depth jump, with the stripe between them shadowed), and before 2026-12-24 one
+// such link of a few columns rejected every stripe connected to it. A component whose interval
+// keeps more than one index stays ambiguous and is rejected, not guessed.
+int index_segments(const detail::ColumnCentres& cc, std::vector<Segment>& segs, double pitch, const DecodeOptions& opt) {
   // Votes per lower segment: a short list of (upper segment, count); almost always one entry.
   std::vector<std::vector<std::pair<int, int>>> votes(segs.size());
   const int W = static_cast<int>(cc.col_begin.size()) - 1;
@@ -161,41 +176,93 @@ void index_segments(const detail::ColumnCentres& cc, std::vector<Segment>& segs,
       const auto &up = cc.centres[k], &dn = cc.centres[k + 1];
       if (std::abs((dn.row - up.row) / pitch - 1.0) > opt.neighbour_gap_tolerance) continue;
       if (segs[up.seg].count < opt.min_segment_length || segs[dn.seg].count < opt.min_segment_length) continue;
+      if (segs[up.seg].lo > segs[up.seg].hi || segs[dn.seg].lo > segs[dn.seg].hi) continue;  // out of range: no index
       auto& list = votes[std::size_t(dn.seg)];
       auto it = std::find_if(list.begin(), list.end(), [&](const auto& v) { return v.first == up.seg; });
       if (it == list.end()) list.emplace_back(up.seg, 1);
       else ++it->second;
     }
   }
-  std::vector<std::pair<int, int>> edges;  // (lower, upper)
+  struct Link { int lower, upper, votes; };
+  std::vector<Link> links;
   for (std::size_t b = 0; b < votes.size(); ++b) {
     for (const auto& [a, n] : votes[b]) {
-      if (n >= opt.min_link_votes) edges.emplace_back(int(b), a);
+      if (n >= opt.min_link_votes) links.push_back({int(b), a, n});
     }
   }
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (auto [b, a] : edges) {
-      Segment &lo = segs[b], &up = segs[a];
-      if (lo.lo > lo.hi || up.lo > up.hi) continue;  // already contradictory: stop spreading
-      const int alo = std::max(up.lo, lo.lo + 1), ahi = std::min(up.hi, lo.hi + 1);
-      const int blo = std::max(lo.lo, alo - 1), bhi = std::min(lo.hi, ahi - 1);
-      if (alo != up.lo || ahi != up.hi || blo != lo.lo || bhi != lo.hi) changed = true;
-      up.lo = alo, up.hi = ahi, lo.lo = blo, lo.hi = bhi;
-    }
-  }
-  std::vector<int> parent(segs.size());
+  // Strongest first; ties in a fixed order, so that a decode does not depend on the sort.
+  std::sort(links.begin(), links.end(), [](const Link& x, const Link& y) {
+    return x.votes != y.votes ? x.votes > y.votes : std::pair(x.lower, x.upper) < std::pair(y.lower, y.upper);
+  });
+  // parent[i], offset[i] = n_i − n_parent; at a root, [lo, hi] is the component's interval for n_root.
+  std::vector<int> parent(segs.size()), offset(segs.size(), 0);
   std::iota(parent.begin(), parent.end(), 0);
-  for (auto [b, a] : edges) parent[find_root(parent, a)] = find_root(parent, b);
-  std::vector<char> bad(segs.size(), 0);
+  auto find = [&](int i) {
+    int root = i, to_root = 0;
+    while (parent[root] != root) to_root += offset[root], root = parent[root];
+    for (int j = i, rest = to_root; parent[j] != j;) {  // path compression, offsets kept
+      const int next = parent[j], step = offset[j];
+      parent[j] = root, offset[j] = rest, rest -= step, j = next;
+    }
+    return std::pair(root, to_root);
+  };
+  int dropped = 0;
+  for (const Link& l : links) {
+    const auto [rb, ob] = find(l.lower);
+    const auto [ra, oa] = find(l.upper);
+    // n_upper = n_lower + 1  ⇔  n_ra + oa = n_rb + ob + 1.
+    if (ra == rb) {
+      dropped += oa != ob + 1;
+      continue;
+    }
+    const int d = ob + 1 - oa;  // n_ra = n_rb + d
+    Segment &root = segs[std::size_t(rb)], &other = segs[std::size_t(ra)];
+    const int lo = std::max(root.lo, other.lo - d), hi = std::min(root.hi, other.hi - d);
+    if (lo > hi) {
+      ++dropped;
+      continue;
+    }
+    parent[std::size_t(ra)] = rb, offset[std::size_t(ra)] = d, root.lo = lo, root.hi = hi;
+  }
+  // A stripe that runs out of the working depth range and back into it keeps its index, but
+  // past that stretch the range admits only another index (the one that puts its points inside
+  // the range, an alias 150–250 mm off): the pieces on either side cannot both be right. The
+  // image alone does not say which side is in range; the part is placed in it, so the side
+  // with fewer points behind it (its component) is rejected, and both where neither has twice
+  // the other's points. Where the two sides agree, they are joined (one component).
+  std::vector<long> points_behind(segs.size(), 0);
+  for (std::size_t i = 0; i < segs.size(); ++i) points_behind[std::size_t(find(int(i)).first)] += segs[i].count;
+  std::vector<char> rejected(segs.size(), 0);
   for (std::size_t i = 0; i < segs.size(); ++i) {
-    if (segs[i].lo > segs[i].hi) bad[find_root(parent, int(i))] = 1;
+    if (segs[i].continues < 0 || segs[i].lo > segs[i].hi) continue;
+    const auto [ra, oa] = find(segs[i].continues);
+    const auto [rb, ob] = find(int(i));
+    if (rejected[std::size_t(ra)] || rejected[std::size_t(rb)]) continue;
+    if (ra != rb) {
+      const int d = oa - ob;  // n_rb = n_ra + d makes the two pieces' indices equal
+      Segment &root = segs[std::size_t(ra)], &other = segs[std::size_t(rb)];
+      const int lo = std::max(root.lo, other.lo - d), hi = std::min(root.hi, other.hi - d);
+      if (lo <= hi) {
+        parent[std::size_t(rb)] = ra, offset[std::size_t(rb)] = d, root.lo = lo, root.hi = hi;
+        points_behind[std::size_t(ra)] += points_behind[std::size_t(rb)];
+        continue;
+      }
+    } else if (oa == ob) {
+      continue;
+    }
+    ++dropped;
+    const long na = points_behind[std::size_t(ra)], nb = points_behind[std::size_t(rb)];
+    if (na < 2 * nb) rejected[std::size_t(ra)] = 1;
+    if (nb < 2 * na) rejected[std::size_t(rb)] = 1;
   }
   for (std::size_t i = 0; i < segs.size(); ++i) {
+    const auto [r, o] = find(int(i));
+    const Segment& root = segs[std::size_t(r)];
     Segment& s = segs[i];
-    s.indexed = s.count >= opt.min_segment_length && !bad[find_root(parent, int(i))] && s.lo == s.hi;
-    s.n = s.lo;
+    s.indexed = s.count >= opt.min_segment_length && root.lo == root.hi && !rejected[std::size_t(r)];
+    s.n = root.lo + o;
   }
+  return dropped;
 }
 
 }  // namespace
@@ -224,7 +291,7 @@ tl::expected<DecodedScan, DecodeError> decode(const GreyImage& img, const Calibr
                                            float(opt.link_prediction_sigmas), opt.max_link_gap_columns);
   const bool any = std::any_of(segs.begin(), segs.end(), [&](const Segment& s) { return s.count >= opt.min_segment_length; });
   if (!any) return tl::unexpected(DecodeError{DecodeErrorCode::no_stripes, "no stripe detected in the image"});
-  index_segments(cc, segs, pitch, opt);
+  out.links_dropped = index_segments(cc, segs, pitch, opt);
   for (const Segment& s : segs) {
     if (s.indexed) ++out.stripes_found;
     else ++out.segments_rejected, out.centres_rejected += s.count;

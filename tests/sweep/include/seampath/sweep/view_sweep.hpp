@@ -54,6 +54,10 @@ struct CaseOutcome {
   std::vector<std::string> notes;    // the verdict's notes (e.g. a direction the scan does not fix)
   bool along_constrained = true;     // no unconstrained translation along the seam was reported
   std::size_t decoded_points = 0;
+  // Decoded points whose stripe index is not the one the simulator lit their pixel with (a wrong
+  // index puts a point tens of mm off), and the decoder's links dropped as contradictions.
+  std::size_t misindexed_points = 0;
+  int links_dropped = 0;
   double pose_error_deg = 0, pose_error_mm = 0;  // registered vs true pose (offline)
   std::string residuals;       // the global residuals' statistics, in words
   int icp_iterations = 0;
