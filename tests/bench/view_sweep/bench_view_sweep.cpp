@@ -184,8 +184,8 @@ int main(int argc, char** argv) {
               "where the truth sees them and missed where not, across ≤ 0.2 mm, along ≤ 0.5 mm where constrained, "
               "proceed where every point is seen)\n",
               single.cases, single.proceed, single.good);
-  std::printf("decoded points, single views: %zu, of them with the wrong stripe index %zu; links between stacked "
-              "stripes dropped as contradictions: %d\n", decoded_points, misindexed_points, links_dropped);
+  std::printf("decoded points, single views: %zu, of them with the wrong stripe index %zu; links between stripe "
+              "segments dropped as contradictions: %d\n", decoded_points, misindexed_points, links_dropped);
   for (int k = 0; k < 2; ++k) {
     std::sort(z[k].begin(), z[k].end());
     auto pct = [&](double q) {

@@ -43,11 +43,6 @@ struct Candidates {
   }
 };
 
-int find_root(std::vector<int>& parent, int i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
 // Centres of neighbouring columns that are each other's nearest (within the tolerance) are one
 // stripe: the index is constant along a segment.
 std::vector<Segment> link_segments(detail::ColumnCentres& cc, const Calibration& c, float tol, float pred_tol,
@@ -206,23 +201,25 @@ int index_segments(const detail::ColumnCentres& cc, std::vector<Segment>& segs, 
     }
     return std::pair(root, to_root);
   };
+  // Points behind each component (at its root): what decides between a stripe's two pieces below.
+  std::vector<long> points_behind(segs.size());
+  for (std::size_t i = 0; i < segs.size(); ++i) points_behind[i] = segs[i].count;
+  // Component `other` under `root` with n_other = n_root + d, where their intervals leave an index.
+  auto join = [&](int root, int other, int d) {
+    Segment &r = segs[std::size_t(root)], &o = segs[std::size_t(other)];
+    const int lo = std::max(r.lo, o.lo - d), hi = std::min(r.hi, o.hi - d);
+    if (lo > hi) return false;
+    parent[std::size_t(other)] = root, offset[std::size_t(other)] = d, r.lo = lo, r.hi = hi;
+    points_behind[std::size_t(root)] += points_behind[std::size_t(other)];
+    return true;
+  };
   int dropped = 0;
   for (const Link& l : links) {
     const auto [rb, ob] = find(l.lower);
     const auto [ra, oa] = find(l.upper);
     // n_upper = n_lower + 1  ⇔  n_ra + oa = n_rb + ob + 1.
-    if (ra == rb) {
-      dropped += oa != ob + 1;
-      continue;
-    }
-    const int d = ob + 1 - oa;  // n_ra = n_rb + d
-    Segment &root = segs[std::size_t(rb)], &other = segs[std::size_t(ra)];
-    const int lo = std::max(root.lo, other.lo - d), hi = std::min(root.hi, other.hi - d);
-    if (lo > hi) {
-      ++dropped;
-      continue;
-    }
-    parent[std::size_t(ra)] = rb, offset[std::size_t(ra)] = d, root.lo = lo, root.hi = hi;
+    if (ra == rb) dropped += oa != ob + 1;
+    else dropped += !join(rb, ra, ob + 1 - oa);
   }
   // A stripe that runs out of the working depth range and back into it keeps its index, but
   // past that stretch the range admits only another index (the one that puts its points inside
@@ -230,26 +227,14 @@ int index_segments(const detail::ColumnCentres& cc, std::vector<Segment>& segs, 
   // image alone does not say which side is in range; the part is placed in it, so the side
   // with fewer points behind it (its component) is rejected, and both where neither has twice
   // the other's points. Where the two sides agree, they are joined (one component).
-  std::vector<long> points_behind(segs.size(), 0);
-  for (std::size_t i = 0; i < segs.size(); ++i) points_behind[std::size_t(find(int(i)).first)] += segs[i].count;
   std::vector<char> rejected(segs.size(), 0);
   for (std::size_t i = 0; i < segs.size(); ++i) {
     if (segs[i].continues < 0 || segs[i].lo > segs[i].hi) continue;
     const auto [ra, oa] = find(segs[i].continues);
     const auto [rb, ob] = find(int(i));
     if (rejected[std::size_t(ra)] || rejected[std::size_t(rb)]) continue;
-    if (ra != rb) {
-      const int d = oa - ob;  // n_rb = n_ra + d makes the two pieces' indices equal
-      Segment &root = segs[std::size_t(ra)], &other = segs[std::size_t(rb)];
-      const int lo = std::max(root.lo, other.lo - d), hi = std::min(root.hi, other.hi - d);
-      if (lo <= hi) {
-        parent[std::size_t(rb)] = ra, offset[std::size_t(rb)] = d, root.lo = lo, root.hi = hi;
-        points_behind[std::size_t(ra)] += points_behind[std::size_t(rb)];
-        continue;
-      }
-    } else if (oa == ob) {
-      continue;
-    }
+    // The two pieces' indices equal: n_rb = n_ra + oa − ob.
+    if (ra == rb ? oa == ob : join(ra, rb, oa - ob)) continue;
     ++dropped;
     const long na = points_behind[std::size_t(ra)], nb = points_behind[std::size_t(rb)];
     if (na < 2 * nb) rejected[std::size_t(ra)] = 1;

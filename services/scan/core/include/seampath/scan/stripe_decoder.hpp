@@ -75,7 +75,8 @@ struct DecodedScan {
   std::vector<DecodedPoint> points;
   int stripes_found = 0;       // indexed segments
   int segments_rejected = 0;   // ambiguous, conflicting or too short
-  int links_dropped = 0;       // stacked-segment links that contradicted stronger ones (not taken)
+  int links_dropped = 0;       // links not taken: stacked segments contradicting stronger links, a stripe's pieces
+                               // past the depth range's edge with different indices (one side rejected)
   int centres_rejected = 0;    // centres on rejected segments
   int empty_columns = 0;       // columns without any decoded point
   // Organised grid: grid[(n − n_min)·width + col] = index into points, or −1.
