@@ -23,6 +23,7 @@ constexpr int kRefinements = 4;          // PCA refits on the inliers (a noisy p
 constexpr double kAgreeCos = 0.866;
 constexpr double kEdgeSlackMm = 1.5;      // a crossing this near a plane's points needs no footprint test
 constexpr double kMaxGapDeg = 200;
+constexpr double kCornerReachFactor = 0.5;  // a pick's corner lies this × the radius from each face's points
 constexpr double kConfirmMm = 0.3;        // two radii agreeing this well agree
 constexpr double kMaxBandMm = 1.2;        // the widest inlier band a noisy plane may grow to
 
@@ -376,7 +377,16 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
                               : (ca.ok ? ca : cb);
   // The corner line K = A ∩ B: its point nearest to the approach line.
   const auto corner = corner_point(A.normal, A.normal.dot(A.centre), B.normal, B.normal.dot(B.centre), p, d);
-  if (corner && corner->lateral_mm <= o.seam_capture_mm && std::abs(corner->t) <= search_mm) {
+  // A pick's ray (no point of its own): the corner must be where both faces' points are, not
+  // where two planes fitted farther off happen to meet (a lap's upper top and a stripe on the
+  // lower plate, crossed beside the ray).
+  auto reaches = [&](const Plane& pl, const Vec3& x) {
+    double g = std::numeric_limits<double>::infinity();
+    for (const std::uint32_t i : pl.inliers) g = std::min(g, (s.q[i] - x).squaredNorm());
+    return g <= kCornerReachFactor * kCornerReachFactor * radius_mm * radius_mm;
+  };
+  if (corner && corner->lateral_mm <= o.seam_capture_mm && std::abs(corner->t) <= search_mm &&
+      (o.prefer_near_point || (reaches(A, corner->point) && reaches(B, corner->point)))) {
     out.hit = true, out.seam = true, out.t = corner->t, out.point = corner->point, out.lateral_mm = corner->lateral_mm;
     out.normal = (A.normal + B.normal).normalized();
     out.covariance = corner->covariance(offset_variance(A, corner->point), offset_variance(B, corner->point));

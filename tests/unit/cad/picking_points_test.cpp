@@ -55,5 +55,22 @@ TEST(PickOnPoints, AFaceBetweenStripesIsCrossedWhereTheRadiiAgree) {
   EXPECT_LT((p.p2 - Vec3(5, 10, 0)).norm(), 0.01) << p.p2.transpose();
 }
 
+// Two planes fitted beside the ray can meet where neither has points: a plate z = 0 ending at
+// y = 1.5 (stripes across it at x = 0, ±20, ±40) and, 2 mm beyond its edge, a wall y = 2 whose
+// points start 26 mm up. Their corner line (x, 2, 0) passes 2 mm from the ray down through
+// (0, 0), within the 2.5 mm a corner captures, but the wall's points lie 26 mm from it, more than
+// half of any cylinder's radius (up to 48 mm): no corner. By hand, the pick is the plate's
+// crossing at the origin (the corner would put it 2 mm off, on the wall's foot in the air).
+TEST(PickOnPoints, ACornerWhereOneFaceHasNoPointsIsNoCorner) {
+  std::vector<Vec3> pts;
+  for (const double x : {-40.0, -20.0, 0.0, 20.0, 40.0}) {
+    line(pts, Vec3(x, -30, 0), Vec3::UnitY(), 31.5);
+    line(pts, Vec3(x, 2, 26), Vec3::UnitZ(), 30);
+  }
+  const Pick p = pick_one(pts, {Vec3(0, 0, 80), -Vec3::UnitZ()});
+  ASSERT_TRUE(p.hit);
+  EXPECT_LT((p.p2 - Vec3::Zero()).norm(), 0.01) << p.p2.transpose();
+}
+
 }  // namespace
 }  // namespace seampath::cad

@@ -287,12 +287,19 @@ TEST(ViewSweep, OnlinePicksLandOnTheSeam) {
 TEST(ViewSweep, OnlinePicksAreNotPlacedOnAPlaneAcrossTheCorner) {
   struct GridCase {
     JointType type;
+    bool block;
     sweep::ScanView view;
     double noise, deg, mm;
     std::uint64_t seed;
   };
-  for (const GridCase& g : {GridCase{JointType::tee, {30, 0, 15}, 2, 0.5, 1, 3}, GridCase{JointType::tee, {45, 0, 45}, 2, 0.5, 1, 5}}) {
-    sweep::SweepCase c = make(g.type, false, g.view, g.noise, g.seed);
+  // The last two, laps seen head-on and with their block turned 30° (σ 8): a corner of two
+  // planes fitted beside the ray, one face's points far from it, put a pick 0.35–0.38 mm off
+  // until 2026-12-24.
+  for (const GridCase& g : {GridCase{JointType::tee, false, {30, 0, 15}, 2, 0.5, 1, 3},
+                            GridCase{JointType::tee, false, {45, 0, 45}, 2, 0.5, 1, 5},
+                            GridCase{JointType::lap, false, {45, 0, 90}, 8, 0.5, 1, 70},
+                            GridCase{JointType::lap, true, {65, 30, 90}, 8, 0.5, 1, 106}}) {
+    sweep::SweepCase c = make(g.type, g.block, g.view, g.noise, g.seed);
     c.offset_deg = g.deg, c.offset_mm = g.mm, c.online = true;
     const auto o = sweep::run_case(c);
     print(c, o);
