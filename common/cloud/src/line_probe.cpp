@@ -24,6 +24,7 @@ constexpr double kAgreeCos = 0.866;
 constexpr double kEdgeSlackMm = 1.5;      // a crossing this near a plane's points needs no footprint test
 constexpr double kMaxGapDeg = 200;
 constexpr double kCornerReachFactor = 0.5;  // a pick's corner lies this × the radius from each face's points
+constexpr double kPickCornerDeg = 45;        // … and its faces meet at least this far from flat
 constexpr double kConfirmMm = 0.3;        // two radii agreeing this well agree
 constexpr double kMaxBandMm = 1.2;        // the widest inlier band a noisy plane may grow to
 
@@ -385,8 +386,9 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
     for (const std::uint32_t i : pl.inliers) g = std::min(g, (s.q[i] - x).squaredNorm());
     return g <= kCornerReachFactor * kCornerReachFactor * radius_mm * radius_mm;
   };
+  const bool steep = std::abs(A.normal.dot(B.normal)) <= std::cos(kPickCornerDeg * M_PI / 180);
   if (corner && corner->lateral_mm <= o.seam_capture_mm && std::abs(corner->t) <= search_mm &&
-      (o.prefer_near_point || (reaches(A, corner->point) && reaches(B, corner->point)))) {
+      (o.prefer_near_point || (steep && reaches(A, corner->point) && reaches(B, corner->point)))) {
     out.hit = true, out.seam = true, out.t = corner->t, out.point = corner->point, out.lateral_mm = corner->lateral_mm;
     out.normal = (A.normal + B.normal).normalized();
     out.covariance = corner->covariance(offset_variance(A, corner->point), offset_variance(B, corner->point));

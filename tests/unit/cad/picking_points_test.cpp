@@ -72,5 +72,22 @@ TEST(PickOnPoints, ACornerWhereOneFaceHasNoPointsIsNoCorner) {
   EXPECT_LT((p.p2 - Vec3::Zero()).norm(), 0.01) << p.p2.transpose();
 }
 
+// Sparse stripes can fit two planes that meet at a shallow angle beside the ray, a corner the
+// part does not have (two laps' views with stripes at 15°: 25° and 40°, picks 1.4 and 3.2 mm
+// off). A pick's corner needs faces at least 45° apart: a plate z = 0 for y ≤ 2 and a face rising
+// 30° from y = 2 meet 2 mm from the ray down through (0, 0); the pick is the plate's crossing at
+// the origin, not the crease (2 mm off before 2026-12-24).
+TEST(PickOnPoints, AShallowCreaseIsNoCorner) {
+  std::vector<Vec3> pts;
+  const double t = std::tan(30 * M_PI / 180);
+  for (const double x : {-40.0, -20.0, 0.0, 20.0, 40.0}) {
+    line(pts, Vec3(x, -30, 0), Vec3::UnitY(), 32);
+    line(pts, Vec3(x, 2, 0), Vec3(0, 1, t).normalized(), 30);
+  }
+  const Pick p = pick_one(pts, {Vec3(0, 0, 80), -Vec3::UnitZ()});
+  ASSERT_TRUE(p.hit);
+  EXPECT_LT((p.p2 - Vec3::Zero()).norm(), 0.01) << p.p2.transpose();
+}
+
 }  // namespace
 }  // namespace seampath::cad

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <tuple>
 #include <utility>
 
 #include "seampath/sweep/view_sweep.hpp"
@@ -305,6 +306,23 @@ TEST(ViewSweep, OnlinePicksAreNotPlacedOnAPlaneAcrossTheCorner) {
     print(c, o);
     SCOPED_TRACE(label(c));
     EXPECT_GE(o.coverage(), 0.5);
+    EXPECT_LE(o.max_across_mm(), 0.2);
+  }
+}
+
+// Two laps seen with stripes at 15° where sparse stripes fitted two planes meeting at 25° and 40°
+// beside the ray, a corner the part does not have, and a pick was placed on it 1.4 and 3.2 mm off
+// the seam until 2026-12-24. A pick's corner now needs faces 45° apart: those picks are refused
+// (between such stripes nothing else is there to pick), and every pick made is on the seam.
+TEST(ViewSweep, OnlinePicksTakeNoShallowCorner) {
+  for (const auto& [view, deg, mm, seed] : {std::tuple{sweep::ScanView{30, 0, 15}, 0.5, 1.0, 69},
+                                            std::tuple{sweep::ScanView{45, -60, 15}, 2.0, 5.0, 87}}) {
+    sweep::SweepCase c = make(JointType::lap, false, view, 2, static_cast<std::uint64_t>(seed));
+    c.offset_deg = deg, c.offset_mm = mm, c.online = true;
+    const auto o = sweep::run_case(c);
+    print(c, o);
+    SCOPED_TRACE(label(c));
+    EXPECT_GT(o.coverage(), 0.0);
     EXPECT_LE(o.max_across_mm(), 0.2);
   }
 }
