@@ -338,11 +338,12 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
   // The surfaces nearest the line's point first (a wide cylinder also takes in other features:
   // a block beside the seam, the far edge of a plate); the corner: the nearest plane and the
   // nearest one that differs enough in direction from it.
-  auto gap_to_p = [&](const Plane& pl) {
+  auto nearest_sq = [&](const Plane& pl, const Vec3& x) {  // squared distance of x to the plane's nearest inlier
     double g = std::numeric_limits<double>::infinity();
-    for (const std::uint32_t i : pl.inliers) g = std::min(g, (s.q[i] - p).squaredNorm());
+    for (const std::uint32_t i : pl.inliers) g = std::min(g, (s.q[i] - x).squaredNorm());
     return g;
   };
+  auto gap_to_p = [&](const Plane& pl) { return nearest_sq(pl, p); };
   std::vector<std::pair<double, std::size_t>> order;
   for (std::size_t k = 0; k < planes.size(); ++k) order.emplace_back(gap_to_p(planes[k]), k);
   std::sort(order.begin(), order.end());
@@ -378,17 +379,16 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
                               : (ca.ok ? ca : cb);
   // The corner line K = A ∩ B: its point nearest to the approach line.
   const auto corner = corner_point(A.normal, A.normal.dot(A.centre), B.normal, B.normal.dot(B.centre), p, d);
-  // A pick's ray (no point of its own): the corner must be where both faces' points are, not
-  // where two planes fitted farther off happen to meet (a lap's upper top and a stripe on the
-  // lower plate, crossed beside the ray).
-  auto reaches = [&](const Plane& pl, const Vec3& x) {
-    double g = std::numeric_limits<double>::infinity();
-    for (const std::uint32_t i : pl.inliers) g = std::min(g, (s.q[i] - x).squaredNorm());
-    return g <= kCornerReachFactor * kCornerReachFactor * radius_mm * radius_mm;
+  // A pick's ray (no point of its own): the corner must be one of the part, not where two planes
+  // fitted beside the ray happen to meet: both planes have points near it (not one of them only
+  // far off), and they meet at a steep angle (sparse stripes can fit two planes 25–40° apart).
+  const double reach = kCornerReachFactor * radius_mm;
+  auto part_corner = [&](const Vec3& x) {
+    return std::abs(A.normal.dot(B.normal)) <= std::cos(kPickCornerDeg * M_PI / 180) &&
+           nearest_sq(A, x) <= reach * reach && nearest_sq(B, x) <= reach * reach;
   };
-  const bool steep = std::abs(A.normal.dot(B.normal)) <= std::cos(kPickCornerDeg * M_PI / 180);
   if (corner && corner->lateral_mm <= o.seam_capture_mm && std::abs(corner->t) <= search_mm &&
-      (o.prefer_near_point || (steep && reaches(A, corner->point) && reaches(B, corner->point)))) {
+      (o.prefer_near_point || part_corner(corner->point))) {
     out.hit = true, out.seam = true, out.t = corner->t, out.point = corner->point, out.lateral_mm = corner->lateral_mm;
     out.normal = (A.normal + B.normal).normalized();
     out.covariance = corner->covariance(offset_variance(A, corner->point), offset_variance(B, corner->point));

@@ -38,9 +38,9 @@ struct LineProbeOptions {
   // true (a registered weld point, whose place the CAD gives): the radius grows to the first hit,
   // checked at the next; where the two disagree, the hit nearer the line's point. false (a pick's
   // ray, no point of its own): every radius is tried; a seam's point found at any wins (the least
-  // noisy of those that agree; a corner counts only where its planes meet at 45° or more and both
-  // have points within half the cylinder's radius of it), a plane's crossing only where two radii agree on it or it lies
-  // among the plane's points; otherwise no hit (ambiguous).
+  // noisy of those that agree; a corner counts only where its planes meet at 45° or more and
+  // both have points within half the cylinder's radius of it), a plane's crossing only where two
+  // radii agree on it or it lies among the plane's points; otherwise no hit (ambiguous).
   bool prefer_near_point = true;
 };
 
