@@ -338,14 +338,14 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
   // The surfaces nearest the line's point first (a wide cylinder also takes in other features:
   // a block beside the seam, the far edge of a plate); the corner: the nearest plane and the
   // nearest one that differs enough in direction from it.
-  auto nearest_sq = [&](const Plane& pl, const Vec3& x) {  // squared distance of x to the plane's nearest inlier
+  // Squared distance of x to the plane's nearest inlier.
+  auto nearest_sq = [&](const Plane& pl, const Vec3& x) {
     double g = std::numeric_limits<double>::infinity();
     for (const std::uint32_t i : pl.inliers) g = std::min(g, (s.q[i] - x).squaredNorm());
     return g;
   };
-  auto gap_to_p = [&](const Plane& pl) { return nearest_sq(pl, p); };
   std::vector<std::pair<double, std::size_t>> order;
-  for (std::size_t k = 0; k < planes.size(); ++k) order.emplace_back(gap_to_p(planes[k]), k);
+  for (std::size_t k = 0; k < planes.size(); ++k) order.emplace_back(nearest_sq(planes[k], p), k);
   std::sort(order.begin(), order.end());
   std::vector<Plane> sorted;
   for (const auto& [g, k] : order) sorted.push_back(std::move(planes[k]));
