@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "points_kdtree.hpp"
+#include "plane_footprint.hpp"
 
 namespace seampath::cloud {
 namespace {
@@ -246,6 +247,28 @@ Eigen::Matrix3d crossing_covariance(const Plane& pl, const Vec3& x, const Vec3& 
   return offset_variance(pl, x) / std::max(c * c, 1e-6) * d * d.transpose();
 }
 
+// A pick's crossing x of a plane is taken only where the plane is known there
+// (plane_footprint.hpp): its points are three stripes or more (two fit any plane through both:
+// one on each face of a step, along the seam), and, away from them (beyond kEdgeSlackMm), x lies
+// within kEdgeSlackMm of their hull (not past a plate's edge, where the line may meet another
+// surface: a lap's lower plate beside the upper one). The reason where not, else nullptr.
+const char* unknown_at(const Local& s, const Plane& pl, const Vec3& x, double support) {
+  const Vec3 e1 = pl.normal.unitOrthogonal(), e2 = pl.normal.cross(e1);
+  std::vector<Eigen::Vector2d> xy;
+  xy.reserve(pl.inliers.size());
+  // Points whose own normals say they lie on another surface crossing the band (a block's side)
+  // are not this plane's footprint.
+  for (const std::uint32_t i : pl.inliers)
+    if (s.n.empty() || s.n[i].squaredNorm() < 0.25 || std::abs(s.n[i].dot(pl.normal)) >= kAgreeCos * s.n[i].norm())
+      xy.emplace_back((s.q[i] - pl.centre).dot(e1), (s.q[i] - pl.centre).dot(e2));
+  const Eigen::Vector2d at((x - pl.centre).dot(e1), (x - pl.centre).dot(e2));
+  if (detail::count_stripe_lines(xy, 3) < 3)
+    return "the scanned surface around the approach line is two stripes only, which fit any plane through both";
+  if (support > kEdgeSlackMm && detail::distance_outside_hull(xy, at) > kEdgeSlackMm)
+    return "the approach line crosses the scanned surface's plane past the surface's points";
+  return nullptr;
+}
+
 struct Crossing {
   bool ok = false;
   double t = 0;
@@ -361,6 +384,10 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
       out.miss = "the approach line does not cross the scanned surface near its points";
       return out;
     }
+    if (const char* why = o.prefer_near_point ? nullptr : unknown_at(s, A, p + ca.t * d, ca.nearest_mm)) {
+      out.miss = why;
+      return out;
+    }
     out.hit = true, out.t = ca.t, out.point = p + ca.t * d, out.normal = A.normal, out.support_mm = ca.nearest_mm;
     out.covariance = crossing_covariance(A, out.point, d);
     return out;
@@ -399,8 +426,13 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
     return out;
   }
   const Plane& hitp = (ca.ok && c.t == ca.t) ? A : B;
+  const double support = (ca.ok && c.t == ca.t) ? ca.nearest_mm : cb.nearest_mm;
+  if (const char* why = o.prefer_near_point ? nullptr : unknown_at(s, hitp, p + c.t * d, support)) {
+    out.miss = why;
+    return out;
+  }
   out.hit = true, out.t = c.t, out.point = p + c.t * d, out.normal = hitp.normal;
-  out.support_mm = (ca.ok && c.t == ca.t) ? ca.nearest_mm : cb.nearest_mm;
+  out.support_mm = support;
   out.covariance = crossing_covariance(hitp, out.point, d);
   return out;
 }
@@ -474,11 +506,10 @@ bool probes_agree(const LineProbe& a, const LineProbe& b) {
 // planes whose corner line passes within seam_capture_mm of the line, which unrelated surfaces
 // rarely do): the narrowest cylinder's, the least disturbed by other features, or a wider one's
 // that agrees (within kConfirmMm, or 3σ of the two fits' noise) and is less noisy. Without one,
-// the planes' crossings must agree: a narrow cylinder's few stripes can fit a plane across a
-// corner (two stripes along the seam, one on each face, whose grid normals follow them), a wide
-// one can reach a plate's top beyond its edge. Where they disagree, or one radius alone finds
-// the plane and the line crosses it away from its points, nothing is taken. `miss`: what to
-// return where no radius hits.
+// a plane's crossing where the plane is known (unknown_at: a narrow cylinder's two stripes fit a
+// plane across a corner, a wide one can reach a plate's top beyond its edge); where the radii's
+// crossings disagree, nothing is taken. `miss`: what to return where no radius hits (a ray is
+// then marched on: probed from further along, the nearest surface may be another).
 template <class AtRadius>
 LineProbe probe_every_radius(const AtRadius& at_radius, LineProbe miss, const LineProbeOptions& o) {
   std::vector<LineProbe> hits;
@@ -501,11 +532,6 @@ LineProbe probe_every_radius(const AtRadius& at_radius, LineProbe miss, const Li
   if (seam) return *seam;
   if (hits.empty()) return miss;
   const LineProbe& first = hits.front();
-  if (hits.size() == 1 && first.support_mm > kEdgeSlackMm)
-    return ambiguous_miss("the scan's points around the line fit a surface at one radius only (" +
-                              std::to_string(static_cast<int>(first.radius_mm)) + " mm), crossed " +
-                              std::to_string(static_cast<int>(std::round(first.support_mm))) + " mm from its points",
-                          first);
   const LineProbe* best = &first;
   for (const LineProbe& h : hits) {
     if ((h.point - first.point).norm() > kConfirmMm)

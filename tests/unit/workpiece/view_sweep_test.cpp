@@ -262,8 +262,8 @@ TEST(ViewSweep, MoreViewsAreAtLeastAsAccurate) {
 // Online mode (no CAD): rays aimed at the true seam pick on the scan's own points, with the
 // points' grid normals (the scan step's mesh carries them), from views facing the seam and from
 // a view turned 30° with stripes at 45°. Where a pick is made it is on the seam; from the turned
-// view a pick whose ray finds no surface that two radii agree on may be refused (coverage < 1),
-// never placed off it.
+// view a pick whose ray finds no surface it can place may be refused (coverage < 1), never
+// placed off it.
 TEST(ViewSweep, OnlinePicksLandOnTheSeam) {
   std::uint64_t seed = 200;
   for (JointType t : {JointType::tee, JointType::lap, JointType::outside_corner, JointType::butt}) {
@@ -284,7 +284,7 @@ TEST(ViewSweep, OnlinePicksLandOnTheSeam) {
 // 2026-12-23, a pick landed 5–11 mm off the seam: stripes nearly along it (15°) or at 45°, where
 // a narrow cylinder about the ray held two stripes, one on each face, in one plane across the
 // corner. A pick now takes a corner found at any radius up to 48 mm, a face's crossing only where
-// two radii agree or among its points: each pick made is on the seam, and some are made.
+// three stripes hold the face: each pick made is on the seam, and some are made.
 TEST(ViewSweep, OnlinePicksAreNotPlacedOnAPlaneAcrossTheCorner) {
   struct GridCase {
     JointType type;
@@ -323,6 +323,33 @@ TEST(ViewSweep, OnlinePicksTakeNoShallowCorner) {
     print(c, o);
     SCOPED_TRACE(label(c));
     EXPECT_GT(o.coverage(), 0.0);
+    EXPECT_LE(o.max_across_mm(), 0.2);
+  }
+}
+
+// Cases of the sweep's grid where, until 2026-12-24, seen points were refused: a face's crossing
+// was taken only where two radii agreed on it, and where only the widest cylinder (48 mm) held
+// a plane the pick was refused. A face's crossing is now taken where the plane holds three
+// stripes or more and the crossing is not past their edge (a lap's upper plate beside the lower
+// one, here with its block): every seen point is picked, on the seam (coverage 0.43–0.86 before).
+TEST(ViewSweep, OnlinePicksCrossAFaceThreeStripesHold) {
+  struct GridCase {
+    JointType type;
+    bool block;
+    sweep::ScanView view;
+    double noise;
+    std::uint64_t seed;
+  };
+  for (const GridCase& g : {GridCase{JointType::lap, true, {85, 0, 90}, 8, 112},
+                            GridCase{JointType::lap, true, {45, 60, 90}, 2, 115},
+                            GridCase{JointType::outside_corner, false, {65, -30, 15}, 8, 144},
+                            GridCase{JointType::butt, true, {30, 0, 15}, 8, 234}}) {
+    sweep::SweepCase c = make(g.type, g.block, g.view, g.noise, g.seed);
+    c.offset_deg = 2, c.offset_mm = 5, c.online = true;
+    const auto o = sweep::run_case(c);
+    print(c, o);
+    SCOPED_TRACE(label(c));
+    EXPECT_EQ(o.coverage(), 1.0);
     EXPECT_LE(o.max_across_mm(), 0.2);
   }
 }

@@ -23,7 +23,7 @@ constexpr std::size_t kBlock = 64;
 // stripes 20 mm apart crossing a seam at 45°, a web may hold one stripe's line within 24 mm of
 // the ray, which fixes no plane. The cylinder grows to 48 mm for a pick, and every radius is
 // tried (LineProbeOptions::prefer_near_point = false). Issue 15's online sweep, 192 views: 75 →
-// 101 with every pick made where the seam is seen and on it, 56 → 4 with a pick off the seam.
+// 128 with every pick made where the seam is seen and on it, 56 → 0 with a pick off the seam.
 constexpr double kPickMaxRadiusMm = 48;
 
 struct Boxes {

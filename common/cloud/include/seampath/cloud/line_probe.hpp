@@ -39,8 +39,9 @@ struct LineProbeOptions {
   // checked at the next; where the two disagree, the hit nearer the line's point. false (a pick's
   // ray, no point of its own): every radius is tried; a seam's point found at any wins (the least
   // noisy of those that agree; a corner counts only where its planes meet at 45° or more and
-  // both have points within half the cylinder's radius of it), a plane's crossing only where two
-  // radii agree on it or it lies among the plane's points; otherwise no hit (ambiguous).
+  // both have points within half the cylinder's radius of it), a plane's crossing only where the
+  // plane holds three stripes or more and, away from its points, the crossing is not past their
+  // edge, and the radii that cross it agree; otherwise no hit.
   bool prefer_near_point = true;
 };
 
@@ -60,7 +61,7 @@ struct LineProbe {
   std::size_t points = 0;           // scan points in that cylinder
   int planes = 0;                   // planes fitted there
   std::string miss;                 // why nothing was found (empty on a hit)
-  bool ambiguous = false;           // missed: the radii disagree, or one alone crossed a plane away from its points
+  bool ambiguous = false;           // missed: the radii disagree (a ray is not marched on past it)
 };
 
 // The corner line of two planes nA·x = dA and nB·x = dB (unit normals): its point nearest to the
