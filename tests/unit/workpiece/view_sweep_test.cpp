@@ -68,12 +68,14 @@ TEST(ViewSweep, SeenSeamsAreMeasuredAcrossEveryJointAndView) {
 
 // Image noise σ 8: this scanner's short baseline (Ds 50 at 600 mm) turns it into ~0.4 mm of
 // depth noise a point, too much for 0.2 mm everywhere. Whatever the view, a case either meets
-// every criterion or is flagged (the scan's noise named in an `uncertain` reason where that is
-// why, as with stripes nearly along the seam): never a wrong proceed. With stripes across, the
-// CAD's faces moved onto a few stripes' points place the seam well enough to proceed.
+// every criterion or is flagged with its reasons (a weak direction, or the scan's noise named in
+// an `uncertain` reason): never a wrong proceed. With stripes across, the CAD's faces moved onto
+// a few stripes' points place the seam well enough to proceed; with stripes nearly along the
+// seam, onto the points of up to 48 mm about the line, in 4 of the 6 (2 until 2026-12-24, when
+// they took 24 mm).
 TEST(ViewSweep, NoisyImagesProceedOnlyWhereTheyMeetTheCriteria) {
   std::uint64_t seed = 300;
-  int uncertain = 0, proceed_across = 0;
+  int proceed_across = 0, proceed_along = 0;
   for (JointType t : {JointType::tee, JointType::lap, JointType::outside_corner}) {
     for (const sweep::ScanView v : {sweep::ScanView{45, 0, 90}, sweep::ScanView{65, 30, 90}, sweep::ScanView{65, -30, 90},
                                     sweep::ScanView{45, 0, 15}, sweep::ScanView{65, 30, 15}}) {
@@ -81,9 +83,12 @@ TEST(ViewSweep, NoisyImagesProceedOnlyWhereTheyMeetTheCriteria) {
       const sweep::CaseOutcome o = sweep::run_case(c);
       print(c, o);
       SCOPED_TRACE(label(c));
-      for (const auto& r : o.reasons) uncertain += r.find("leaves its place uncertain") != std::string::npos;
-      if (o.verdict != "proceed") continue;
+      if (o.verdict != "proceed") {
+        EXPECT_FALSE(o.reasons.empty());  // why it is flagged
+        continue;
+      }
       proceed_across += v.stripe_deg == 90;
+      proceed_along += v.stripe_deg == 15;
       EXPECT_EQ(o.coverage(), 1.0);
       EXPECT_LE(o.max_across_mm(), 0.2);
       if (o.along_constrained) {
@@ -91,8 +96,8 @@ TEST(ViewSweep, NoisyImagesProceedOnlyWhereTheyMeetTheCriteria) {
       }
     }
   }
-  EXPECT_GT(uncertain, 0);  // the reason is given where it applies
   EXPECT_GE(proceed_across, 6);  // of 9 with stripes across
+  EXPECT_GE(proceed_along, 3);   // of 6 with stripes at 15°
 }
 
 // Views turned 60° along the seam and stripes oblique to it (45°), σ 2: where such a case

@@ -17,7 +17,7 @@ constexpr double kBandMm = 3;        // a scan point this near a face (along its
 constexpr double kAgreeCos = 0.866;  // … with its normal within 30° of the face's
 constexpr double kApartMm = 1;       // … and this far from the other face (beside a corner: either's)
 constexpr std::size_t kMinPoints = 6;
-constexpr double kMaxRadiusMm = 24;
+constexpr double kMaxRadiusMm = 48;  // stripes at 15° cross a seam every ~77 mm
 constexpr double kSeamCaptureMm = 2.5;
 constexpr double kMinCosine = 0.2;
 constexpr double kOnCornerMm = 0.1;  // a line this near the CAD's corner line is aimed at that corner
@@ -69,9 +69,10 @@ LineHit ScanSurface::intersect_line_on_faces(const Vec3& p, const Vec3& d, doubl
   std::vector<std::pair<std::size_t, float>> found;
   std::vector<std::size_t> idx;
   std::vector<double> e;
-  // The two faces' seam widens while it gets less noisy: the faces are planes whose tilt the
-  // registered CAD gives, so points a few stripes along the seam still measure their offsets
-  // (at image noise σ 8, one stripe each side left most points uncertain).
+  // The two faces' seam widens while it gets less noisy and agrees with the narrower: the faces
+  // are planes whose tilt the registered CAD gives, so points a few stripes along the seam still
+  // measure their offsets (at image noise σ 8, one stripe each side left most points uncertain;
+  // with stripes at 15° to the seam, 24 mm still did).
   LineHit widest;
   for (double r = std::max(1.0, s.spacing);; r = std::min(2 * r, kMaxRadiusMm)) {
     idx.clear();
@@ -116,6 +117,15 @@ LineHit ScanSurface::intersect_line_on_faces(const Vec3& p, const Vec3& d, doubl
         LineHit h = seam_hit(*corner, nA, nB, d);
         h.covariance = corner->covariance(fit[0].variance, fit[1].variance);
         if (widest.hit && !(h.covariance.trace() < widest.covariance.trace())) return widest;
+        // A wider fit that moves the seam beyond both fits' noise: the faces are not the CAD's
+        // planes out there (a plate tilted or bent, which a wide fit averages away) or the
+        // narrower fit was off. Neither is trusted: the narrower stands, their distance added
+        // to its covariance (as where the scan's own fit and the moved faces disagree).
+        const Vec3 apart = h.point - widest.point;
+        if (widest.hit && apart.norm() > 3 * std::sqrt(h.covariance.trace() + widest.covariance.trace())) {
+          widest.covariance += apart * apart.transpose();
+          return widest;
+        }
         widest = h;
         if (r >= kMaxRadiusMm) return widest;
         continue;
