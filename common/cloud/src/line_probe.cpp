@@ -23,6 +23,7 @@ constexpr std::size_t kTries = 8;         // hypotheses refined per extraction, 
 constexpr int kRefinements = 4;          // PCA refits on the inliers (a noisy plane's band widens over them)
 constexpr double kAgreeCos = 0.866;
 constexpr double kEdgeSlackMm = 1.5;      // a crossing this near a plane's points needs no footprint test
+constexpr double kFootprintCellMm = 0.5;  // a plane's footprint is judged on one point per cell this size
 constexpr double kMaxGapDeg = 200;
 constexpr double kCornerReachFactor = 0.5;  // a pick's corner lies this × the radius from each face's points
 constexpr double kPickCornerDeg = 45;        // … and its faces meet at least this far from flat
@@ -262,6 +263,7 @@ const char* unknown_at(const Local& s, const Plane& pl, const Vec3& x, double su
     if (s.n.empty() || s.n[i].squaredNorm() < 0.25 || std::abs(s.n[i].dot(pl.normal)) >= kAgreeCos * s.n[i].norm())
       xy.emplace_back((s.q[i] - pl.centre).dot(e1), (s.q[i] - pl.centre).dot(e2));
   const Eigen::Vector2d at((x - pl.centre).dot(e1), (x - pl.centre).dot(e2));
+  xy = detail::thin_to_grid(xy, kFootprintCellMm);
   if (detail::count_stripe_lines(xy, 3) < 3)
     return "the scanned surface around the approach line is two stripes only, which fit any plane through both";
   if (support > kEdgeSlackMm && detail::distance_outside_hull(xy, at) > kEdgeSlackMm)

@@ -7,6 +7,7 @@
 #include <limits>
 #include <numeric>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -25,15 +26,21 @@ std::size_t find(std::vector<std::size_t>& parent, std::size_t i) {
   return i;
 }
 
+// A bounded grid's cell of v (the points lie in a probe's cylinder; a far point shares an edge
+// cell) and a cell's key.
+long long cell_of_value(double v, double cell_mm) {
+  return static_cast<long long>(std::clamp(std::floor(v / cell_mm), -1e9, 1e9));
+}
+std::uint64_t cell_key(long long cx, long long cy) {
+  return (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffULL);
+}
+
 // Points linked within link_mm (a grid of cells that size: each point meets its 3 × 3 cells).
 std::vector<std::size_t> link(std::span<const Eigen::Vector2d> xy, double link_mm) {
   std::vector<std::size_t> parent(xy.size());
   std::iota(parent.begin(), parent.end(), std::size_t{0});
-  auto key = [](long long cx, long long cy) {
-    return (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffULL);
-  };
-  // Cells of a bounded grid (the points lie in a probe's cylinder; a far point shares an edge cell).
-  auto cell = [link_mm](double v) { return static_cast<long long>(std::clamp(std::floor(v / link_mm), -1e9, 1e9)); };
+  auto key = cell_key;
+  auto cell = [link_mm](double v) { return cell_of_value(v, link_mm); };
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells;
   std::vector<std::pair<long long, long long>> cell_of(xy.size());
   for (std::size_t i = 0; i < xy.size(); ++i) {
@@ -112,6 +119,15 @@ int count_stripe_lines(std::span<const Eigen::Vector2d> xy, int enough, const St
   const std::vector<Piece> pieces = pieces_of(xy, o, area);
   if (area) return enough;
   return static_cast<int>(lines_of(pieces, enough, o).size());
+}
+
+std::vector<Eigen::Vector2d> thin_to_grid(std::span<const Eigen::Vector2d> xy, double cell_mm) {
+  std::vector<Eigen::Vector2d> out;
+  if (!(cell_mm > 0)) return {xy.begin(), xy.end()};
+  std::unordered_set<std::uint64_t> taken;
+  for (const Eigen::Vector2d& q : xy)
+    if (taken.insert(cell_key(cell_of_value(q.x(), cell_mm), cell_of_value(q.y(), cell_mm))).second) out.push_back(q);
+  return out;
 }
 
 double distance_outside_hull(std::span<const Eigen::Vector2d> xy, const Eigen::Vector2d& x) {

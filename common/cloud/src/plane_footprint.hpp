@@ -8,6 +8,7 @@
 // holds are a face.
 #include <cstddef>
 #include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -23,6 +24,10 @@ struct StripeLineOptions {
 // The lines among xy (coordinates in the plane), counted up to `enough` (then it stops). Points
 // linked into an area rather than a line (a dense scan, not stripes) count as `enough`.
 int count_stripe_lines(std::span<const Eigen::Vector2d> xy, int enough, const StripeLineOptions& options = {});
+
+// xy thinned to at most one point per cell_mm square (the first in each): a dense scan's plane
+// can hold 10^5 points in a probe's cylinder, and the stripes and the hull need no more.
+std::vector<Eigen::Vector2d> thin_to_grid(std::span<const Eigen::Vector2d> xy, double cell_mm);
 
 // How far x lies outside the convex hull of xy (0 inside or on it; infinity for no points): a
 // line crossing a plate's plane past the plate's edge, where another surface may be (a lap's
