@@ -16,7 +16,6 @@ namespace seampath::cloud::detail {
 namespace {
 
 struct Piece {
-  std::size_t count = 0;
   Eigen::Vector2d centre = Eigen::Vector2d::Zero(), direction = Eigen::Vector2d::UnitX();
   double length = 0;  // its extent, as a uniform segment's of its spread along its direction
 };
@@ -72,7 +71,6 @@ std::vector<Piece> pieces_of(std::span<const Eigen::Vector2d> xy, const StripeLi
   for (const auto& [r, idx] : members) {
     if (idx.size() < o.min_piece) continue;
     Piece pc;
-    pc.count = idx.size();
     for (const std::size_t i : idx) pc.centre += xy[i];
     pc.centre /= static_cast<double>(idx.size());
     Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
