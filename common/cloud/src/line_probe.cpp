@@ -45,6 +45,13 @@ struct Local {
   std::vector<Vec3> q, n;  // the points in the cylinder (and their normals, if any)
 };
 
+// Whether point i has a normal (a cloud may have none, a point a zero one), and whether that
+// normal lies within ~30° of n, in either sense.
+bool has_normal(const Local& s, std::uint32_t i) { return !s.n.empty() && s.n[i].squaredNorm() >= 0.25; }
+bool normal_agrees(const Local& s, std::uint32_t i, const Vec3& n) {
+  return std::abs(s.n[i].dot(n)) >= kAgreeCos * s.n[i].norm();
+}
+
 // σ of Gaussian noise whose samples within ±band have a median distance med from the plane:
 // the median of |z| for z ~ N(0, 1) cut to |z| < k is q(k), erf(q/√2) = ½·erf(k/√2), so
 // med/band = q(k)/k, solved for k = band/σ by bisection. A median, not an RMS: the few points
@@ -143,9 +150,9 @@ bool refine(const Local& s, const std::vector<std::uint32_t>& pool, double tol, 
       if (s.n.empty()) break;
       std::size_t known = 0, agree = 0;
       for (const std::uint32_t i : pl.inliers) {
-        if (s.n[i].squaredNorm() < 0.25) continue;
+        if (!has_normal(s, i)) continue;
         ++known;
-        agree += std::abs(s.n[i].dot(pl.normal)) >= kAgreeCos * s.n[i].norm();
+        agree += normal_agrees(s, i, pl.normal);
       }
       if (known > 0 && 2 * agree < known) return false;
       pl.seen_from = Vec3::Zero();
@@ -260,7 +267,7 @@ const char* unknown_at(const Local& s, const Plane& pl, const Vec3& x, double su
   // Points whose own normals say they lie on another surface crossing the band (a block's side)
   // are not this plane's footprint.
   for (const std::uint32_t i : pl.inliers)
-    if (s.n.empty() || s.n[i].squaredNorm() < 0.25 || std::abs(s.n[i].dot(pl.normal)) >= kAgreeCos * s.n[i].norm())
+    if (!has_normal(s, i) || normal_agrees(s, i, pl.normal))
       xy.emplace_back((s.q[i] - pl.centre).dot(e1), (s.q[i] - pl.centre).dot(e2));
   const Eigen::Vector2d at((x - pl.centre).dot(e1), (x - pl.centre).dot(e2));
   xy = detail::thin_to_grid(xy, kFootprintCellMm);
@@ -427,8 +434,9 @@ LineProbe probe_line(std::span<const Vec3> points, std::span<const Vec3> normals
     out.miss = "the approach line does not cross the scanned surface near its points";
     return out;
   }
-  const Plane& hitp = (ca.ok && c.t == ca.t) ? A : B;
-  const double support = (ca.ok && c.t == ca.t) ? ca.nearest_mm : cb.nearest_mm;
+  const bool on_a = ca.ok && c.t == ca.t;
+  const Plane& hitp = on_a ? A : B;
+  const double support = on_a ? ca.nearest_mm : cb.nearest_mm;
   if (const char* why = o.prefer_near_point ? nullptr : unknown_at(s, hitp, p + c.t * d, support)) {
     out.miss = why;
     return out;

@@ -38,19 +38,17 @@ std::uint64_t cell_key(long long cx, long long cy) {
 std::vector<std::size_t> link(std::span<const Eigen::Vector2d> xy, double link_mm) {
   std::vector<std::size_t> parent(xy.size());
   std::iota(parent.begin(), parent.end(), std::size_t{0});
-  auto key = cell_key;
-  auto cell = [link_mm](double v) { return cell_of_value(v, link_mm); };
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells;
   std::vector<std::pair<long long, long long>> cell_of(xy.size());
   for (std::size_t i = 0; i < xy.size(); ++i) {
-    cell_of[i] = {cell(xy[i].x()), cell(xy[i].y())};
-    cells[key(cell_of[i].first, cell_of[i].second)].push_back(i);
+    cell_of[i] = {cell_of_value(xy[i].x(), link_mm), cell_of_value(xy[i].y(), link_mm)};
+    cells[cell_key(cell_of[i].first, cell_of[i].second)].push_back(i);
   }
   const double link2 = link_mm * link_mm;
   for (std::size_t i = 0; i < xy.size(); ++i)
     for (long long dx = -1; dx <= 1; ++dx)
       for (long long dy = -1; dy <= 1; ++dy) {
-        const auto it = cells.find(key(cell_of[i].first + dx, cell_of[i].second + dy));
+        const auto it = cells.find(cell_key(cell_of[i].first + dx, cell_of[i].second + dy));
         if (it == cells.end()) continue;
         for (const std::size_t j : it->second)
           if (j > i && (xy[i] - xy[j]).squaredNorm() <= link2) parent[find(parent, i)] = find(parent, j);
