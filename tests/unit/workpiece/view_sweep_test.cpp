@@ -42,6 +42,20 @@ sweep::SweepCase make(JointType type, bool block, sweep::ScanView view, double n
   return c;
 }
 
+// A case of bench_view_sweep's grid (its seed and placement), picked online on its scan.
+struct OnlineGridCase {
+  JointType type;
+  bool block;
+  sweep::ScanView view;
+  double noise, deg, mm;
+  std::uint64_t seed;
+};
+sweep::SweepCase online_case(const OnlineGridCase& g) {
+  sweep::SweepCase c = make(g.type, g.block, g.view, g.noise, g.seed);
+  c.offset_deg = g.deg, c.offset_mm = g.mm, c.online = true;
+  return c;
+}
+
 // Where camera and projector both see the seam: every point measured, ≤ 0.2 mm across the seam,
 // ≤ 0.5 mm along it where the scan fixes that direction (else reported unconstrained), proceed.
 // The envelope where this holds today (docs/view-sweep.md has the whole grid and where it does
@@ -291,22 +305,14 @@ TEST(ViewSweep, OnlinePicksLandOnTheSeam) {
 // corner. A pick now takes a corner found at any radius up to 48 mm, a face's crossing only where
 // three stripes hold the face: each pick made is on the seam, and some are made.
 TEST(ViewSweep, OnlinePicksAreNotPlacedOnAPlaneAcrossTheCorner) {
-  struct GridCase {
-    JointType type;
-    bool block;
-    sweep::ScanView view;
-    double noise, deg, mm;
-    std::uint64_t seed;
-  };
   // The last two, laps seen head-on and with their block turned 30° (σ 8): a corner of two
   // planes fitted beside the ray, one face's points far from it, put a pick 0.35–0.38 mm off
   // until 2026-12-24.
-  for (const GridCase& g : {GridCase{JointType::tee, false, {30, 0, 15}, 2, 0.5, 1, 3},
-                            GridCase{JointType::tee, false, {45, 0, 45}, 2, 0.5, 1, 5},
-                            GridCase{JointType::lap, false, {45, 0, 90}, 8, 0.5, 1, 70},
-                            GridCase{JointType::lap, true, {65, 30, 90}, 8, 0.5, 1, 106}}) {
-    sweep::SweepCase c = make(g.type, g.block, g.view, g.noise, g.seed);
-    c.offset_deg = g.deg, c.offset_mm = g.mm, c.online = true;
+  for (const OnlineGridCase& g : {OnlineGridCase{JointType::tee, false, {30, 0, 15}, 2, 0.5, 1, 3},
+                                  OnlineGridCase{JointType::tee, false, {45, 0, 45}, 2, 0.5, 1, 5},
+                                  OnlineGridCase{JointType::lap, false, {45, 0, 90}, 8, 0.5, 1, 70},
+                                  OnlineGridCase{JointType::lap, true, {65, 30, 90}, 8, 0.5, 1, 106}}) {
+    const sweep::SweepCase c = online_case(g);
     const auto o = sweep::run_case(c);
     print(c, o);
     SCOPED_TRACE(label(c));
@@ -320,10 +326,9 @@ TEST(ViewSweep, OnlinePicksAreNotPlacedOnAPlaneAcrossTheCorner) {
 // the seam until 2026-12-24. A pick's corner now needs faces 45° apart: those picks are refused
 // (between such stripes nothing else is there to pick), and every pick made is on the seam.
 TEST(ViewSweep, OnlinePicksTakeNoShallowCorner) {
-  for (const auto& [view, deg, mm, seed] : {std::tuple{sweep::ScanView{30, 0, 15}, 0.5, 1.0, 69},
-                                            std::tuple{sweep::ScanView{45, -60, 15}, 2.0, 5.0, 87}}) {
-    sweep::SweepCase c = make(JointType::lap, false, view, 2, static_cast<std::uint64_t>(seed));
-    c.offset_deg = deg, c.offset_mm = mm, c.online = true;
+  for (const OnlineGridCase& g : {OnlineGridCase{JointType::lap, false, {30, 0, 15}, 2, 0.5, 1, 69},
+                                  OnlineGridCase{JointType::lap, false, {45, -60, 15}, 2, 2, 5, 87}}) {
+    const sweep::SweepCase c = online_case(g);
     const auto o = sweep::run_case(c);
     print(c, o);
     SCOPED_TRACE(label(c));
@@ -338,19 +343,11 @@ TEST(ViewSweep, OnlinePicksTakeNoShallowCorner) {
 // stripes or more and the crossing is not past their edge (a lap's upper plate beside the lower
 // one, here with its block): every seen point is picked, on the seam (coverage 0.43–0.86 before).
 TEST(ViewSweep, OnlinePicksCrossAFaceThreeStripesHold) {
-  struct GridCase {
-    JointType type;
-    bool block;
-    sweep::ScanView view;
-    double noise;
-    std::uint64_t seed;
-  };
-  for (const GridCase& g : {GridCase{JointType::lap, true, {85, 0, 90}, 8, 112},
-                            GridCase{JointType::lap, true, {45, 60, 90}, 2, 115},
-                            GridCase{JointType::outside_corner, false, {65, -30, 15}, 8, 144},
-                            GridCase{JointType::butt, true, {30, 0, 15}, 8, 234}}) {
-    sweep::SweepCase c = make(g.type, g.block, g.view, g.noise, g.seed);
-    c.offset_deg = 2, c.offset_mm = 5, c.online = true;
+  for (const OnlineGridCase& g : {OnlineGridCase{JointType::lap, true, {85, 0, 90}, 8, 2, 5, 112},
+                                  OnlineGridCase{JointType::lap, true, {45, 60, 90}, 2, 2, 5, 115},
+                                  OnlineGridCase{JointType::outside_corner, false, {65, -30, 15}, 8, 2, 5, 144},
+                                  OnlineGridCase{JointType::butt, true, {30, 0, 15}, 8, 2, 5, 234}}) {
+    const sweep::SweepCase c = online_case(g);
     const auto o = sweep::run_case(c);
     print(c, o);
     SCOPED_TRACE(label(c));

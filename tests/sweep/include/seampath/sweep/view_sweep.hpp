@@ -24,7 +24,7 @@ struct ScanView {
 
 struct SweepCase {
   workpiece::JointOptions joint;
-  std::vector<ScanView> views{ScanView{}};
+  std::vector<ScanView> views = std::vector<ScanView>(1);  // one default view
   double noise_sigma = 2;     // grey levels
   double offset_deg = 1;      // the real part: turned this far about a random axis through the seam's middle …
   double offset_mm = 2.5;     // … and moved this far in a random direction
