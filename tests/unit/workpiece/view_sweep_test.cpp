@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <tuple>
 #include <utility>
 
 #include "seampath/sweep/view_sweep.hpp"
